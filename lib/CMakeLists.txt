@@ -1,0 +1,16 @@
+# One static library per module; dependencies point downwards only (see DESIGN.md).
+function(coral_module name)
+  cmake_parse_arguments(M "" "" "DEPS;EXTERNAL" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/coral/${name}/*.cpp)
+  add_library(coral_${name} STATIC ${srcs})
+  target_include_directories(coral_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(coral_${name} PUBLIC ${M_DEPS} ${M_EXTERNAL})
+endfunction()
+
+coral_module(core EXTERNAL Eigen3::Eigen)
+coral_module(io DEPS coral_core EXTERNAL yaml-cpp)
+coral_module(env DEPS coral_core coral_io)
+coral_module(hydro DEPS coral_core coral_io coral_env)
+coral_module(post DEPS coral_core coral_env)
+coral_module(freq DEPS coral_core coral_io coral_env coral_hydro coral_post)
+coral_module(report DEPS coral_core coral_io coral_post EXTERNAL Boost::iostreams Boost::filesystem Boost::system)
