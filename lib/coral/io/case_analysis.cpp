@@ -1,0 +1,124 @@
+/// Parsing of `analysis.frequency` and `outputs`, and the top-level case.
+#include <algorithm>
+#include <cmath>
+
+#include "coral/core/interpolation.hpp"
+#include "coral/io/case_model.hpp"
+#include "coral/io/case_sections.hpp"
+#include "coral/io/yaml_node.hpp"
+
+namespace coral::io {
+
+namespace {
+
+/// A grid given as {min, max, n} or as a list.
+std::vector<double> parse_grid(const CaseNode& n, const Dimension& d, const char* unit) {
+  std::vector<double> v;
+  if (n.is_map()) {
+    n.allow_keys({"min", "max", "n"});
+    double lo = n.required("min").positive(n.required("min").quantity(d), unit);
+    double hi = n.required("max").positive(n.required("max").quantity(d), unit);
+    long count = n.required("n").integer();
+    if (count < 1 || count > 200000) n["n"].fail("must be in [1, 200000]");
+    if (!(hi > lo) && count > 1) n["max"].fail("must be greater than min");
+    v = linspace(lo, hi, static_cast<size_t>(count));
+  } else {
+    v = n.quantities(d);
+    if (v.empty()) n.fail("empty list");
+    for (double x : v)
+      if (!(x > 0)) n.fail("values must be > 0");
+  }
+  return v;
+}
+
+}  // namespace
+
+FrequencyAnalysisSpec parse_frequency_analysis(const CaseNode& n) {
+  FrequencyAnalysisSpec f;
+  f.where = n.where();
+  if (!n.defined()) return f;
+  f.defined = true;
+  n.allow_keys({"omega", "periods", "headings_deg", "drag_linearisation"});
+  if (n["omega"].defined() == n["periods"].defined())
+    n.fail("give exactly one of omega (rad/s) or periods (s)");
+  if (n["omega"].defined()) {
+    f.omega = parse_grid(n["omega"], dim::angular_frequency, "rad/s");
+  } else {
+    f.from_periods = true;
+    auto periods = parse_grid(n["periods"], dim::time, "s");
+    for (double t : periods) f.omega.push_back(kTwoPi / t);
+  }
+  std::sort(f.omega.begin(), f.omega.end());
+  for (size_t i = 1; i < f.omega.size(); ++i)
+    if (f.omega[i] == f.omega[i - 1]) (n["omega"].defined() ? n["omega"] : n["periods"]).fail("duplicate frequency");
+  if (n["headings_deg"].defined()) {
+    CaseNode h = n["headings_deg"];
+    f.headings_deg.clear();
+    for (auto& x : h.items()) f.headings_deg.push_back(x.degrees());
+    if (f.headings_deg.empty()) h.fail("empty list");
+  }
+  CaseNode d = n["drag_linearisation"];
+  if (d.defined()) {
+    d.allow_keys({"tolerance", "max_iterations"});
+    if (d["tolerance"].defined()) f.drag_tolerance = d["tolerance"].in_range(d["tolerance"].number(), 1e-12, 0.5);
+    f.drag_max_iterations = static_cast<int>(d.integer_or("max_iterations", 50));
+    if (f.drag_max_iterations < 1 || f.drag_max_iterations > 10000) d["max_iterations"].fail("must be in [1, 10000]");
+  }
+  return f;
+}
+
+OutputPointSpec parse_output_point(const CaseNode& n) {
+  OutputPointSpec p;
+  p.where = n.where();
+  n.allow_keys({"name", "body", "point"});
+  p.name = n.required("name").str();
+  p.body = n.required("body").str();
+  p.point = n.required("point").vec3(dim::length);
+  return p;
+}
+
+int Case::body_index(const std::string& n) const {
+  for (size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+Case parse_case(const CaseNode& root) {
+  Case c;
+  c.file = root.document().file;
+  root.allow_keys({"coral", "name", "environment", "bodies", "line_types", "lines", "connectors", "events", "analysis",
+                   "outputs"});
+  long version = root.required("coral").integer();
+  if (version != 1) root["coral"].fail("unsupported format version " + std::to_string(version) + " (this CORAL reads 1)");
+  c.name = root.str_or("name", c.file.stem().string());
+  c.environment = parse_environment(root.required("environment"), c.sea_states);
+  for (auto& b : root.required("bodies").items()) {
+    c.bodies.push_back(parse_body(b));
+    for (size_t j = 0; j + 1 < c.bodies.size(); ++j)
+      if (c.bodies[j].name == c.bodies.back().name) b["name"].fail("duplicate body name '" + c.bodies.back().name + "'");
+  }
+  if (c.bodies.empty()) root["bodies"].fail("a case needs at least one body");
+  CaseNode a = root["analysis"];
+  if (a.defined()) {
+    a.allow_keys({"frequency", "time"});
+    c.frequency = parse_frequency_analysis(a["frequency"]);
+    if (a["time"].defined()) c.unparsed_sections.push_back("analysis.time");
+  }
+  CaseNode o = root["outputs"];
+  if (o.defined()) {
+    o.allow_keys({"points"});
+    for (auto& p : o["points"].items()) {
+      c.points.push_back(parse_output_point(p));
+      if (c.body_index(c.points.back().body) < 0) p["body"].fail("no body named '" + c.points.back().body + "'");
+    }
+  }
+  for (const char* s : {"line_types", "lines", "connectors", "events"})
+    if (root[s].defined()) c.unparsed_sections.push_back(s);
+  return c;
+}
+
+Case read_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return parse_case(load_case(file, overrides));
+}
+
+}  // namespace coral::io
