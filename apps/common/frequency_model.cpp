@@ -74,6 +74,7 @@ env::WaveSpectrumSpec spectrum_spec(const io::WaveSpec& w) {
 SeaState make_sea_state(const io::SeaStateSpec& ss, const io::EnvironmentSpec& env, std::pair<double, double> range) {
   SeaState out;
   out.name = ss.name;
+  out.where = ss.where;
   out.spectrum = env::make_wave_spectrum(spectrum_spec(ss.waves));
   freq::SeaInput& in = out.input;
   in.name = ss.name;

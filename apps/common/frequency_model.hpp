@@ -21,6 +21,7 @@ struct SeaState {
   freq::SeaInput input;
   std::string spreading;  ///< description ("none", "cos2s s=10", ...)
   double lost_energy_fraction = 0.0;  ///< part of m0 outside the hydrodynamic data's frequency range
+  SourceLocation where;               ///< the sea state in the case file
 };
 
 struct FrequencyModel {

@@ -41,6 +41,7 @@ void write_rao_plots(io::OutputSet& out, const std::vector<RaoSet>& sets, const 
         f.title = std::string(dof_name(d)) + " RAO";
         f.xlabel = "Period [s]";
         f.ylabel = "Amplitude [" + ch.rao_unit + "]";
+        f.log_x = period.front() / period.back() > 20.0;  // wide period ranges read better on a log axis
         for (size_t h = 0; h < headings_deg.size(); ++h) {
           report::Series s;
           s.label = "heading " + format_number(headings_deg[h], 4) + " deg";

@@ -92,7 +92,7 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
 
   std::vector<SeaResult> seas;
   const bool drag = sys.has_drag();
-  for (const auto& ss : model.sea_states) {
+  for (const auto& ss : model.sea_states) try {
     SeaResult r;
     r.name = ss.name;
     r.regular = ss.input.regular;
@@ -111,6 +111,8 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
     r.response = freq::spectral_response(sys, ss.input, drag ? &r.drag : nullptr, channels, opt.duration);
     r.has_drag = drag;
     seas.push_back(std::move(r));
+  } catch (const InputError& e) {
+    throw InputError(ss.where, "sea state '" + ss.name + "': " + e.message());
   }
 
   io::OutputSet out(common.output_dir);

@@ -70,7 +70,7 @@ Bracket omega_bracket(const std::vector<double>& grid, double omega, std::atomic
   if (grid.empty()) throw ConfigError(std::string(what) + ": no frequencies in the database");
   Bracket b = bracket(grid, omega);
   if (b.outside && !done.exchange(true))
-    log::warning(source + ": " + what + " requested at omega = " + format_number(omega) + " rad/s outside the data " +
+    log::warning((source.empty() ? std::string("hydro database") : source) + ": " + what + " requested at omega = " + format_number(omega) + " rad/s outside the data " +
                  format_number(grid.front()) + ".." + format_number(grid.back()) +
                  " rad/s; using the end value (warned once)");
   return b;

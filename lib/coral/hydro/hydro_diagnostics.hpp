@@ -5,8 +5,9 @@
 /// Criteria (doc/drafts/wamit.md, "Diagnostics"):
 /// - Asymmetry of A (or B) for each pair i < j:
 ///     r_ij = max over omega of |X_ij - X_ji| / max(|X_ij|, |X_ji|, f sqrt|X_ii X_jj|)
-///   with floor factor f (default 1e-6): the floor is dimensionally consistent and
-///   keeps pairs that are zero up to round-off from reporting 100 %.
+///   with floor factor f (default 1e-3): the floor is dimensionally consistent and
+///   keeps couplings at round-off level (e.g. +-11 against diagonals ~1e5 in RM3)
+///   from reporting 200 %.
 /// - Negative diagonal damping: B_ii(omega) < -tol * max_omega |B_ii| (tol default
 ///   1e-6), reported per DOF with every offending frequency.
 /// - Irregular-frequency spikes on diagonal A_ii and B_ii: at an interior grid point
@@ -34,7 +35,7 @@ struct AsymmetryEntry {
   double x_ij = 0.0, x_ji = 0.0;  ///< SI values there
 };
 struct AsymmetryOptions {
-  double floor_factor = 1e-6;
+  double floor_factor = 1e-3;
 };
 /// All pairs i < j, sorted by decreasing max_relative (A entries, then B entries).
 std::vector<AsymmetryEntry> radiation_asymmetry(const HydroDatabase& db, const AsymmetryOptions& o = {});

@@ -42,7 +42,9 @@ TEST(HydroDiagnostics, AsymmetryRatioAndOrder) {
   EXPECT_DOUBLE_EQ(r.front().omega, db.omega()[7]);
   // pairs that are zero both ways report 0, not 100 %
   for (const auto& e : r)
-    if (!(e.i == 0 && e.j == 4)) EXPECT_EQ(e.max_relative, 0.0) << e.i << "," << e.j;
+    if (!(e.i == 0 && e.j == 4)) {
+      EXPECT_EQ(e.max_relative, 0.0) << e.i << "," << e.j;
+    }
 }
 
 TEST(HydroDiagnostics, NegativeDampingFlagged) {

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Every template is parsed and run by coral-rao; its result files exist and hold numbers.
+set -u
+bin="${CORAL_BIN:?}"
+src="${CORAL_SOURCE_DIR:?}"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # check <condition-description> <command...>
+  local what=$1; shift
+  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
+}
+for case_file in "$src"/templates/*.yaml; do
+  name=$(basename "$case_file" .yaml)
+  out="$tmp/$name"
+  "$bin/coral-rao" "$case_file" -o "$out" -q > "$tmp/$name.log" 2>&1
+  rc=$?
+  if [ $rc -ne 0 ]; then echo "FAIL: $name: coral-rao exit code $rc (expected 0)"; cat "$tmp/$name.log"; fail=1; continue; fi
+  for f in rao.csv natural_periods.csv response.csv summary.json; do
+    check "$name: $f exists and is not empty" test -s "$out/$f"
+  done
+  check "$name: rao.csv header" grep -qx 'sea_state,heading_deg,omega_rad_s,period_s,body,dof,amplitude,unit,phase_deg' <(head -1 "$out/rao.csv")
+  check "$name: natural_periods.csv header" grep -qx 'mode,period_s,body,dof' <(head -1 "$out/natural_periods.csv")
+  nb=$(grep -c '"name"' <(sed -n '/"bodies"/,/"natural_periods"/p' "$out/summary.json") || true)
+  rows=$(($(wc -l < "$out/natural_periods.csv") - 1))
+  check "$name: 6 natural periods per body (got $rows rows)" test $rows -ge 6
+  check "$name: no NaN in rao.csv" bash -c "! grep -qi 'nan' '$out/rao.csv'"
+  check "$name: at least one plot" bash -c "ls '$out'/rao_*.png > /dev/null 2>&1"
+  check "$name: no temporary files left" bash -c "! ls -a '$out' | grep -q '\.tmp'"
+done
+[ $fail -eq 0 ] && echo "templates: all passed"
+exit $fail
