@@ -1,13 +1,67 @@
 #include "rao_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "coral/core/log.hpp"
+#include "coral/core/text.hpp"
+#include "coral/hydro/hydro_diagnostics.hpp"
 
 namespace coral::app {
 
 namespace {
 io::Json finite_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(); }
+
+std::string dof_label(size_t i) { return "body" + std::to_string(i / 6 + 1) + "." + dof_name(static_cast<int>(i % 6)); }
+
+/// Data diagnostics of one WAMIT database: asymmetry of A and B, negative damping, spikes.
+io::Json wamit_diagnostics(const hydro::HydroDatabase& db) {
+  io::Json d = io::Json::object();
+  d["source"] = db.source();
+  io::Json asym = io::Json::array();
+  auto entries = hydro::radiation_asymmetry(db);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.max_relative > b.max_relative; });
+  for (const auto& e : entries) {
+    if (e.max_relative < 1e-3) continue;
+    io::Json o = io::Json::object();
+    o["quantity"] = hydro::to_string(e.quantity);
+    o["i"] = dof_label(e.i);
+    o["j"] = dof_label(e.j);
+    o["max_relative_asymmetry"] = e.max_relative;
+    o["omega_rad_s"] = e.omega;
+    o["value_ij"] = e.x_ij;
+    o["value_ji"] = e.x_ji;
+    asym.push_back(o);
+  }
+  d["asymmetry"] = asym;
+  io::Json neg = io::Json::array();
+  for (const auto& n : hydro::negative_damping(db)) {
+    io::Json o = io::Json::object();
+    o["dof"] = dof_label(n.dof);
+    o["frequencies"] = static_cast<long>(n.omega.size());
+    o["most_negative"] = n.most_negative;
+    o["omega_most_negative_rad_s"] = n.omega_most_negative;
+    neg.push_back(o);
+    log::warning(db.source() + ": negative damping B(" + dof_label(n.dof) + ") at " + std::to_string(n.omega.size()) +
+                 " frequencies (most negative " + format_number(n.most_negative, 4) + " at " +
+                 format_number(n.omega_most_negative, 4) + " rad/s)");
+  }
+  d["negative_damping"] = neg;
+  io::Json sp = io::Json::array();
+  for (const auto& s : hydro::irregular_frequency_spikes(db)) {
+    io::Json o = io::Json::object();
+    o["quantity"] = hydro::to_string(s.quantity);
+    o["dof"] = dof_label(s.dof);
+    o["omega_rad_s"] = s.omega;
+    o["value"] = s.value;
+    o["neighbour_prediction"] = s.predicted;
+    o["ratio"] = s.ratio;
+    sp.push_back(o);
+  }
+  d["irregular_frequency_spikes"] = sp;
+  if (sp.size() > 0) log::warning(db.source() + ": " + std::to_string(sp.size()) + " suspected irregular-frequency spikes (see summary.json)");
+  return d;
+}
 }  // namespace
 
 io::Json rao_summary(const io::Case& c, const CommonOptions& common, const FrequencyModel& model,
@@ -98,6 +152,9 @@ io::Json rao_summary(const io::Case& c, const CommonOptions& common, const Frequ
     ss.push_back(o);
   }
   j["sea_states"] = ss;
+  io::Json diag = io::Json::array();
+  for (const auto& g : sys.groups()) diag.push_back(wamit_diagnostics(*g.db));
+  j["hydro_diagnostics"] = diag;
   io::Json notes = io::Json::array();
   for (const auto& n : model.notes) notes.push_back(n);
   j["notes"] = notes;

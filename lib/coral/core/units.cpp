@@ -5,7 +5,10 @@
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "coral/core/text.hpp"
 #include "coral/core/types.hpp"
 
 namespace coral {
@@ -127,6 +130,20 @@ class UnitParser {
     return acc;
   }
 
+  /// Reads the digits of an exponent (at most 2, so no overflow and no absurd powers).
+  bool digits(int& power, std::string* err) {
+    power = 0;
+    int n = 0;
+    while (!at_end() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
+      power = power * 10 + (s_[pos_++] - '0');
+      if (++n > 2) {
+        fail(err, "exponent too large (at most 2 digits)");
+        return false;
+      }
+    }
+    return true;
+  }
+
   std::optional<Unit> factor(std::string* err) {
     std::optional<Unit> base;
     if (!at_end() && s_[pos_] == '(') {
@@ -147,7 +164,13 @@ class UnitParser {
       for (const auto& e : kUnits) {
         if (name == e.name) base = Unit{e.factor, e.dim};
       }
-      if (!base) return fail(err, "unknown unit '" + std::string(name) + "'");
+      if (!base) {
+        std::vector<std::string> names;
+        for (const auto& e : kUnits) names.emplace_back(e.name);
+        const std::string hint = closest_match(name, names);
+        return fail(err, "unknown unit '" + std::string(name) + "'" +
+                             (hint.empty() ? std::string() : "; did you mean '" + hint + "'?"));
+      }
     }
     // optional power: ^n, ^-n or trailing digits (m2, s-1 not allowed: '-' multiplies)
     int power = 1;
@@ -160,12 +183,10 @@ class UnitParser {
       }
       if (at_end() || !std::isdigit(static_cast<unsigned char>(s_[pos_])))
         return fail(err, "missing exponent after '^'");
-      power = 0;
-      while (!at_end() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) power = power * 10 + (s_[pos_++] - '0');
+      if (!digits(power, err)) return std::nullopt;
       power *= sign;
     } else if (!at_end() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
-      power = 0;
-      while (!at_end() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) power = power * 10 + (s_[pos_++] - '0');
+      if (!digits(power, err)) return std::nullopt;
     }
     return Unit{std::pow(base->factor, power), base->dimension.pow(power)};
   }
@@ -203,6 +224,8 @@ Quantity parse_quantity(std::string_view text) {
   const char* start = b;
   if (*start == '+') ++start;
   auto [ptr, ec] = std::from_chars(start, b + text.size(), v);
+  if (ec == std::errc::result_out_of_range)
+    throw std::invalid_argument("'" + std::string(text) + "' is out of range of a double");
   if (ec != std::errc() || ptr == start)
     throw std::invalid_argument("'" + std::string(text) + "' is not a number");
   if (!std::isfinite(v)) throw std::invalid_argument("'" + std::string(text) + "' is not finite");

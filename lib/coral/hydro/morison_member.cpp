@@ -165,7 +165,9 @@ void MorisonBody::compute_hydrostatics(const Mat3& rot) {
     const double a = m.displaced_area() / cos_t;
     // in-plane second moments of the section about its centre (body-frame normals projected)
     auto [e1b, e2b] = member_normals((m.end_b - m.end_a).normalized());
-    const Vec3 e1 = rot * e1b, e2 = rot * e2b;
+    // section axes projected onto the waterplane along the member axis: a section point a e1 + b e2
+    // lies at a e1h + b e2h in the waterplane (an ellipse for an inclined circular member)
+    const Vec3 e1 = rot * e1b - (rot * e1b).z() / t.z() * t, e2 = rot * e2b - (rot * e2b).z() / t.z() * t;
     double i1, i2;  // second moments along e1 and e2 [m^4]
     if (m.diameter > 0) {
       i1 = i2 = kPi / 64.0 * (std::pow(m.diameter, 4) - std::pow(m.inner_diameter, 4));

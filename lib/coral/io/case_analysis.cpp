@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "coral/core/interpolation.hpp"
+#include "coral/core/text.hpp"
 #include "coral/io/case_model.hpp"
 #include "coral/io/case_sections.hpp"
 #include "coral/io/yaml_node.hpp"
@@ -25,8 +26,7 @@ std::vector<double> parse_grid(const CaseNode& n, const Dimension& d, const char
   } else {
     v = n.quantities(d);
     if (v.empty()) n.fail("empty list");
-    for (double x : v)
-      if (!(x > 0)) n.fail("values must be > 0");
+    for (size_t i = 0; i < v.size(); ++i) n.at(i).positive(v[i], unit);
   }
   return v;
 }
@@ -109,7 +109,13 @@ Case parse_case(const CaseNode& root) {
     o.allow_keys({"points"});
     for (auto& p : o["points"].items()) {
       c.points.push_back(parse_output_point(p));
-      if (c.body_index(c.points.back().body) < 0) p["body"].fail("no body named '" + c.points.back().body + "'");
+      if (c.body_index(c.points.back().body) < 0) {
+        std::vector<std::string> names;
+        for (const auto& b : c.bodies) names.push_back(b.name);
+        const std::string hint = closest_match(c.points.back().body, names);
+        p["body"].fail("no body named '" + c.points.back().body + "'" +
+                       (hint.empty() ? std::string() : " (did you mean '" + hint + "'?)"));
+      }
     }
   }
   for (const char* s : {"line_types", "lines", "connectors", "events"})

@@ -1,6 +1,8 @@
 /// Parsing of the `bodies` section: mass properties, WAMIT link, extra matrices,
 /// Morison members and wind areas.
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "coral/io/case_model.hpp"
 #include "coral/io/case_sections.hpp"
@@ -49,11 +51,28 @@ Mat3 parse_inertia(const CaseNode& n) {
   return i;
 }
 
+/// The WAMIT output files a prefix may have (hydro::HydroDatabase::read_wamit reads those present).
+constexpr const char* kWamitExtensions[] = {"1", "2", "3", "4", "hst", "7", "8", "9", "12d", "12s", "mmx"};
+
+/// Validates a WAMIT prefix at parse time, so that a wrong path is reported at its key and line.
+void check_wamit_prefix(const CaseNode& n, const std::filesystem::path& prefix) {
+  std::error_code ec;
+  const std::filesystem::path folder = prefix.has_parent_path() ? prefix.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(folder, ec))
+    n.fail("folder '" + folder.string() + "' of the WAMIT prefix does not exist (paths are relative to the case file)");
+  for (const char* e : kWamitExtensions)
+    if (std::filesystem::exists(prefix.string() + "." + e, ec)) return;
+  std::string looked;
+  for (const char* e : kWamitExtensions) looked += std::string(looked.empty() ? "" : ", .") + e;
+  n.fail("no WAMIT file found for prefix '" + prefix.string() + "' (looked for ." + looked + ")");
+}
+
 WamitSpec parse_wamit(const CaseNode& n) {
   WamitSpec w;
   w.where = n.where();
   n.allow_keys({"path", "ulen", "body_index", "hst_includes_weight"});
   w.prefix = n.required("path").file_path();
+  check_wamit_prefix(n["path"], w.prefix);
   w.ulen = n["ulen"].defined() ? n["ulen"].positive(n["ulen"].quantity(dim::length), "m") : 1.0;
   w.body_index = static_cast<int>(n.integer_or("body_index", 1));
   if (w.body_index < 1) n["body_index"].fail("must be >= 1 (1-based body of the WAMIT run)");

@@ -10,7 +10,7 @@
 namespace coral::io {
 
 std::string csv_escape(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string o = "\"";
   for (char c : s) {
     if (c == '"') o += '"';
@@ -85,14 +85,23 @@ CsvTable read_csv(const std::string& path) {
   while (std::getline(in, line)) {
     ++n;
     if (line.empty()) continue;
+    const int first = n;
     auto cells = split_csv_line(line, ok);
-    if (!ok) throw InputError({path, n, ""}, "unterminated quoted field");
+    // a quoted field may hold line breaks (RFC 4180): join the following lines
+    std::string next;
+    while (!ok && std::getline(in, next)) {
+      ++n;
+      line += '\n';
+      line += next;
+      cells = split_csv_line(line, ok);
+    }
+    if (!ok) throw InputError({path, first, ""}, "unterminated quoted field");
     if (t.header.empty()) {
       t.header = cells;
       continue;
     }
     if (cells.size() != t.header.size())
-      throw InputError({path, n, ""}, "expected " + std::to_string(t.header.size()) + " columns, got " +
+      throw InputError({path, first, ""}, "expected " + std::to_string(t.header.size()) + " columns, got " +
                                           std::to_string(cells.size()));
     t.rows.push_back(std::move(cells));
   }

@@ -1,5 +1,7 @@
 #include "coral/io/json.hpp"
 
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -146,6 +148,18 @@ class Parser {
     }
     return false;
   }
+  /// Four hex digits of a \u escape.
+  unsigned hex4() {
+    if (p_ + 4 > t_.size()) err("bad \\u escape");
+    unsigned v = 0;
+    for (int k = 0; k < 4; ++k) {
+      const char h = t_[p_];
+      if (!std::isxdigit(static_cast<unsigned char>(h))) err("bad \\u escape");
+      v = v * 16 + static_cast<unsigned>(std::isdigit(static_cast<unsigned char>(h)) ? h - '0' : (std::tolower(h) - 'a' + 10));
+      ++p_;
+    }
+    return v;
+  }
   std::string str() {
     if (t_[p_] != '"') err("expected string");
     ++p_;
@@ -161,22 +175,36 @@ class Parser {
           case 'r': s += '\r'; break;
           case 'b': s += '\b'; break;
           case 'f': s += '\f'; break;
+          case '"': s += '"'; break;
+          case '\\': s += '\\'; break;
+          case '/': s += '/'; break;
           case 'u': {
-            if (p_ + 4 > t_.size()) err("bad \\u escape");
-            unsigned cp = static_cast<unsigned>(std::stoul(t_.substr(p_, 4), nullptr, 16));
-            p_ += 4;
+            unsigned cp = hex4();
+            if (cp >= 0xD800 && cp <= 0xDBFF) {  // high surrogate: a low one must follow
+              if (!lit("\\u")) err("unpaired surrogate in \\u escape");
+              const unsigned lo = hex4();
+              if (lo < 0xDC00 || lo > 0xDFFF) err("unpaired surrogate in \\u escape");
+              cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
+            } else if (cp >= 0xDC00 && cp <= 0xDFFF) {
+              err("unpaired surrogate in \\u escape");
+            }
             if (cp < 0x80) s += static_cast<char>(cp);
             else if (cp < 0x800) {
               s += static_cast<char>(0xC0 | (cp >> 6));
               s += static_cast<char>(0x80 | (cp & 0x3F));
-            } else {
+            } else if (cp < 0x10000) {
               s += static_cast<char>(0xE0 | (cp >> 12));
+              s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+              s += static_cast<char>(0x80 | (cp & 0x3F));
+            } else {
+              s += static_cast<char>(0xF0 | (cp >> 18));
+              s += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
               s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
               s += static_cast<char>(0x80 | (cp & 0x3F));
             }
             break;
           }
-          default: s += e;
+          default: --p_; err(std::string("unknown escape '\\") + e + "'");
         }
       } else s += c;
     }
@@ -241,16 +269,36 @@ class Parser {
     if (lit("true")) return Json(true);
     if (lit("false")) return Json(false);
     if (lit("null")) return Json();
-    size_t start = p_;
-    while (p_ < t_.size() && (std::isdigit(static_cast<unsigned char>(t_[p_])) || t_[p_] == '-' || t_[p_] == '+' ||
-                              t_[p_] == '.' || t_[p_] == 'e' || t_[p_] == 'E'))
+    // number: -?digits(.digits)?([eE][+-]?digits)?
+    const size_t start = p_;
+    auto is_digit = [&](size_t i) { return i < t_.size() && std::isdigit(static_cast<unsigned char>(t_[i])); };
+    auto run = [&] {
+      const size_t b = p_;
+      while (is_digit(p_)) ++p_;
+      return p_ > b;
+    };
+    if (p_ < t_.size() && t_[p_] == '-') ++p_;
+    if (!is_digit(p_)) {
+      p_ = start;
+      err("unexpected character");
+    }
+    run();
+    if (p_ < t_.size() && t_[p_] == '.') {
       ++p_;
-    if (start == p_) err("unexpected character");
-    try {
-      return Json(std::stod(t_.substr(start, p_ - start)));
-    } catch (...) {
+      if (!run()) err("bad number (digits must follow '.')");
+    }
+    if (p_ < t_.size() && (t_[p_] == 'e' || t_[p_] == 'E')) {
+      ++p_;
+      if (p_ < t_.size() && (t_[p_] == '+' || t_[p_] == '-')) ++p_;
+      if (!run()) err("bad number (digits must follow the exponent)");
+    }
+    double v = 0.0;
+    auto [ptr, ec] = std::from_chars(t_.data() + start, t_.data() + p_, v);
+    if (ec != std::errc() || ptr != t_.data() + p_) {
+      p_ = start;
       err("bad number");
     }
+    return Json(v);
   }
 };
 }  // namespace

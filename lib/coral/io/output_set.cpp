@@ -4,6 +4,8 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "coral/core/error.hpp"
+
 namespace coral::io {
 
 namespace {
@@ -15,7 +17,10 @@ std::filesystem::path temp_name(const std::filesystem::path& final_path) {
 OutputSet::OutputSet(std::filesystem::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
-  if (ec) throw std::runtime_error("cannot create output folder " + dir_.string() + ": " + ec.message());
+  // a folder that cannot be created is a usage problem (exit code 1), not an internal error
+  if (ec || !std::filesystem::is_directory(dir_))
+    throw InputError({dir_.string(), 0, ""},
+                     "cannot create output folder" + (ec ? ": " + ec.message() : std::string(" (a file of that name exists)")));
 }
 
 OutputSet::~OutputSet() {

@@ -1,5 +1,6 @@
 #include "coral/io/yaml_node.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -16,6 +17,22 @@ std::string child_path(const std::string& parent, std::string_view key) {
 std::string show(double v, const std::string& unit) {
   return format_number(v, 6) + (unit.empty() ? "" : " " + unit);
 }
+/// True when `path` is `p` or lies below it (`p.x`, `p[3]`).
+bool is_under(const std::string& path, const std::string& p) {
+  return path == p || (path.size() > p.size() && path.compare(0, p.size(), p) == 0 &&
+                       (path[p.size()] == '.' || path[p.size()] == '['));
+}
+/// Location of a key path: "--set" when a --set override supplied it (the line numbers of
+/// such nodes refer to the override text, not to the case file), else file and line.
+SourceLocation locate(const CaseDocument& doc, const std::string& path, int line) {
+  for (const auto& p : doc.overridden_paths)
+    if (is_under(path, p)) return {"--set", 0, path};
+  return {doc.display_name, line, path};
+}
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
 }  // namespace
 
 CaseNode::CaseNode(std::shared_ptr<const CaseDocument> doc, YAML::Node node, std::string path, int parent_line)
@@ -25,6 +42,8 @@ CaseNode CaseNode::load_file(const std::filesystem::path& file) {
   auto doc = std::make_shared<CaseDocument>();
   doc->file = file;
   doc->display_name = file.filename().string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw InputError({file.string(), 0, ""}, "is a folder, not a case file");
   std::ifstream in(file);
   if (!in) throw InputError({file.string(), 0, ""}, "cannot open case file");
   try {
@@ -56,14 +75,7 @@ int CaseNode::line() const {
   return parent_line_;
 }
 
-SourceLocation CaseNode::where() const {
-  for (const auto& p : doc_->overridden_paths) {
-    bool under = path_ == p || (path_.size() > p.size() && path_.compare(0, p.size(), p) == 0 &&
-                                (path_[p.size()] == '.' || path_[p.size()] == '['));
-    if (under) return {"--set " + p, 0, path_};
-  }
-  return {doc_->display_name, line(), path_};
-}
+SourceLocation CaseNode::where() const { return locate(*doc_, path_, line()); }
 
 void CaseNode::fail(const std::string& message) const { throw InputError(where(), message); }
 
@@ -85,9 +97,7 @@ CaseNode CaseNode::operator[](std::string_view key) const {
 
 CaseNode CaseNode::required(std::string_view key) const {
   CaseNode c = (*this)[key];
-  if (!c.defined()) {
-    throw InputError({doc_->display_name, line(), c.path()}, "required key is missing");
-  }
+  if (!c.defined()) throw InputError(locate(*doc_, c.path(), line()), "required key is missing");
   return c;
 }
 
@@ -122,6 +132,14 @@ void CaseNode::allow_keys(std::initializer_list<std::string_view> allowed) const
 void CaseNode::allow_keys(const std::vector<std::string>& allowed) const {
   if (!defined()) return;
   if (!node_.IsMap()) fail("expected a mapping (key: value pairs)");
+  auto key_line = [&](const YAML::Node& k) { return k.Mark().is_null() ? line() : k.Mark().line + 1; };
+  // yaml-cpp keeps duplicate keys and reads the first one: reject them
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    for (auto jt = node_.begin(); jt != it; ++jt)
+      if (jt->first.Scalar() == it->first.Scalar())
+        throw InputError(locate(*doc_, child_path(path_, it->first.Scalar()), key_line(it->first)),
+                         "duplicate key '" + it->first.Scalar() + "' (first given at line " +
+                             std::to_string(key_line(jt->first)) + ")");
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
     bool ok = false;
@@ -134,8 +152,7 @@ void CaseNode::allow_keys(const std::vector<std::string>& allowed) const {
       msg += "; valid keys here:";
       for (const auto& a : allowed) msg += " " + a;
     }
-    YAML::Mark m = it->first.Mark();
-    throw InputError({doc_->display_name, m.is_null() ? line() : m.line + 1, child_path(path_, key)}, msg);
+    throw InputError(locate(*doc_, child_path(path_, key), key_line(it->first)), msg);
   }
 }
 
@@ -147,8 +164,9 @@ std::string CaseNode::str() const {
 
 bool CaseNode::boolean() const {
   std::string s = str();
-  if (s == "true" || s == "yes" || s == "on") return true;
-  if (s == "false" || s == "no" || s == "off") return false;
+  const std::string l = lower(s);  // YAML spells True, TRUE, Yes, ...
+  if (l == "true" || l == "yes" || l == "on") return true;
+  if (l == "false" || l == "no" || l == "off") return false;
   fail("expected true or false (got '" + s + "')");
 }
 
@@ -301,12 +319,16 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
         throw InputError(where, "'" + walked + "' is not an element of an existing list");
       chain.push_back(cur[static_cast<size_t>(g.index)]);
     } else {
+      if (cur.IsSequence())
+        throw InputError(where, "'" + walked + "' is a list: give an index, e.g. " + walked + "[0]." + g.key);
+      const std::string parent = walked;
       walked += (walked.empty() ? "" : ".") + g.key;
       if (!cur.IsMap() && !cur.IsNull() && cur.IsDefined())
-        throw InputError(where, "'" + walked + "': parent is not a mapping");
+        throw InputError(where, "'" + parent + "' is a single value, not a mapping: cannot set '" + walked + "'");
       YAML::Node next = cur[g.key];
       if (!next.IsDefined() || next.IsNull()) {
-        cur[g.key] = YAML::Node(YAML::NodeType::Map);
+        // create what the next segment needs: a list for "[i]" (appended at [0]), else a mapping
+        cur[g.key] = YAML::Node(segs[s + 1].index >= 0 ? YAML::NodeType::Sequence : YAML::NodeType::Map);
         next = cur[g.key];
       }
       chain.push_back(next);
@@ -320,8 +342,10 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
     if (static_cast<size_t>(last.index) == parent.size()) parent.push_back(value);
     else parent[static_cast<size_t>(last.index)] = value;
   } else {
+    if (parent.IsSequence())
+      throw InputError(where, "'" + walked + "' is a list: give an index, e.g. " + walked + "[0]." + last.key);
     if (parent.IsDefined() && !parent.IsNull() && !parent.IsMap())
-      throw InputError(where, "parent of '" + last.key + "' is not a mapping");
+      throw InputError(where, "'" + walked + "' is a single value, not a mapping: cannot set '" + last.key + "'");
     parent[last.key] = value;
   }
   return normalised;

@@ -58,7 +58,9 @@ void expect_error(const std::string& text, const std::string& key, const std::st
     EXPECT_EQ(e.where().key, key) << m;
     EXPECT_NE(m.find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << m;
     EXPECT_GT(e.where().line, 0) << "no line number: " << m;
-    if (line >= 0) EXPECT_EQ(e.where().line, line) << m;
+    if (line >= 0) {
+      EXPECT_EQ(e.where().line, line) << m;
+    }
   }
 }
 
@@ -179,5 +181,7 @@ TEST(CaseParse, MemberAndMatrixErrors) {
                     "[0,0,0,0,0,1]]\n"),
                "bodies[0].mass", "either mass_matrix or mass");
   expect_error(body("    hydrodynamics:\n      wamit: {path: /nonexistent/prefix, body_index: 0}\n"),
-               "bodies[0].hydrodynamics.wamit.path", "no WAMIT file");
+               "bodies[0].hydrodynamics.wamit.path", "does not exist");
+  expect_error(body("    hydrodynamics:\n      wamit: {path: /tmp/coral_no_such_prefix}\n"),
+               "bodies[0].hydrodynamics.wamit.path", "no WAMIT file found for prefix");
 }

@@ -1,0 +1,21 @@
+# Malformed case for tests/cli/bad_inputs.sh (coral-rao must exit 1, write no result).
+# what: environment without water_depth (reported at the first line of the environment map)
+# expect: missing_required.yaml:7: environment.water_depth
+# expect: required key is missing
+coral: 1
+environment:
+  water_density: 1025  # <- error
+  sea_states:
+    - name: storm
+      waves: {spectrum: jonswap, hs: 2.0, tp: 8.0}
+bodies:
+  - name: buoy
+    mass: 1.03e5
+    centre_of_gravity: [0, 0, -6]
+    radii_of_gyration: [4, 4, 2]
+    morison_members:
+      - {name: column, end_a: [0, 0, 2], end_b: [0, 0, -8], diameter: 4, cd: 0.6, ca: 1.0}
+analysis:
+  frequency:
+    periods: {min: 4, max: 30, n: 20}
+    headings_deg: [0]
