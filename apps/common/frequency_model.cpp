@@ -190,7 +190,7 @@ FrequencyModel build_frequency_model(const io::Case& c) {
               hydro::HydroDatabase::read_wamit(w.prefix.string(), hydro::WamitOptions{c.environment.water_density, c.environment.gravity, w.ulen}));
         } catch (const InputError& e) {
           if (e.where().file.empty()) throw InputError(w.where, e.message());
-          throw;
+          throw InputError(e.where(), e.message() + " (WAMIT data of body '" + s.name + "', " + w.where.str() + ")");
         }
         grp.origin = s.position;
         grp.yaw = s.orientation_deg.z() * kDegToRad;

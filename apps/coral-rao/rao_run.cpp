@@ -1,5 +1,6 @@
 #include "rao_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -72,7 +73,7 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
   for (const auto& s : c.unparsed_sections)
     log::info("note: section '" + s + "' is not used by coral-rao (mooring enters as linear_stiffness)");
   if (!c.frequency.defined)
-    throw InputError({c.file.filename().string(), 0, "analysis.frequency"},
+    throw InputError({c.frequency.where.file, std::max(c.frequency.where.line, 1), "analysis.frequency"},
                      "coral-rao needs analysis.frequency (omega or periods, headings_deg)");
   FrequencyModel model = build_frequency_model(c);
   const freq::FrequencySystem& sys = *model.system;

@@ -165,9 +165,10 @@ TEST(FreqHemisphere, TranslatedBodyShiftsPhasesByIncidentWave) {
     worst = std::max(worst, e);
     EXPECT_LE(e, 1e-9) << "omega " << kOmega[k];
     for (int j = 0; j < 6; ++j)
-      if (std::abs(xr[0](j, c)) > 1e-6 * xr[0].col(c).cwiseAbs().maxCoeff())
+      if (std::abs(xr[0](j, c)) > 1e-6 * xr[0].col(c).cwiseAbs().maxCoeff()) {
         EXPECT_LE(std::abs(std::abs(actual(j)) - std::abs(xr[0](j, c))), 1e-9 * std::abs(xr[0](j, c)))
             << "amplitude of " << dof_name(j) << " changed at omega " << kOmega[k];
+      }
     const double dphi = std::remainder(std::arg(actual(2)) - std::arg(xr[0](2, c)) - shift, kTwoPi);
     if (k % 3 == 0)
       std::printf("  omega %.2f: k = %.6f rad/m, heave phase shift expected %+.9f deg, actual %+.9f deg\n", kOmega[k],
@@ -188,7 +189,8 @@ TEST(FreqHemisphere, OutputPointMotionIsPointJacobianTimesResponse) {
   for (size_t k = 0; k < kOmega.size(); ++k) {
     const CVecX col = xs[0].col(static_cast<Eigen::Index>(k));
     const Eigen::Vector3cd th = col.segment<3>(3);
-    const Eigen::Vector3cd disp = col.head<3>() + th.cross(r.cast<Complex>());  // x_p = X_t + theta x r
+    // x_p = X_t + theta x r = X_t - skew(r) theta (Eigen's complex cross() conjugates, so not used)
+    const Eigen::Vector3cd disp = col.head<3>() - skew(r).cast<Complex>() * th;
     for (int a = 0; a < 3; ++a) {
       const Complex d = channels[6 + static_cast<size_t>(a)].value(col, kOmega[k]);
       const Complex acc = channels[9 + static_cast<size_t>(a)].value(col, kOmega[k]);

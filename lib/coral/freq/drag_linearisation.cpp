@@ -17,23 +17,37 @@ namespace {
 
 constexpr int kPhases = 64;  ///< phase samples of the harmonic-balance average (regular waves)
 
-/// Harmonic-balance gradient of |v| v over one period of v = U + Re{V e^{i phi}} (2-D).
+/// Harmonic balance for a regular wave: the linear matrix C that best reproduces the oscillating
+/// part of |v| v over one period of v = U + v'(phi), v' = Re{V e^{i phi}} (least squares):
+/// C = <f(v) v'^T> <v' v'^T>^+ (pseudo-inverse for rectilinear motion). Without current this
+/// gives the classical 8/(3 pi) |V| of the scalar law.
 Eigen::Matrix2d harmonic_linear_2d(const Eigen::Vector2d& u, const Eigen::Vector2cd& amp) {
-  Eigen::Matrix2d g = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d fv = Eigen::Matrix2d::Zero(), vv = Eigen::Matrix2d::Zero();
   for (int p = 0; p < kPhases; ++p) {
     const Complex e = std::exp(Complex(0.0, kTwoPi * p / kPhases));
-    const Eigen::Vector2d v = u + (amp * e).real();
-    const double r = v.norm();
-    if (r > 0) g += r * Eigen::Matrix2d::Identity() + v * v.transpose() / r;
+    const Eigen::Vector2d vp = (amp * e).real();
+    const Eigen::Vector2d v = u + vp;
+    fv += v.norm() * v * vp.transpose();
+    vv += vp * vp.transpose();
   }
-  return g / kPhases;
+  if (vv.trace() <= 0.0) return Eigen::Matrix2d::Zero();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(vv);
+  Eigen::Vector2d inv = Eigen::Vector2d::Zero();
+  for (int i = 0; i < 2; ++i)
+    if (es.eigenvalues()(i) > 1e-12 * es.eigenvalues().maxCoeff()) inv(i) = 1.0 / es.eigenvalues()(i);
+  return fv * es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
 }
 
-/// Harmonic-balance coefficient of the scalar law |v| v: mean of 2|v| over a period.
+/// Scalar harmonic balance: <|v| v v'> / <v'^2> for v = u + Re{a e^{i phi}}.
 double harmonic_linear_1d(double u, Complex amp) {
-  double s = 0.0;
-  for (int p = 0; p < kPhases; ++p) s += 2.0 * std::abs(u + (amp * std::exp(Complex(0.0, kTwoPi * p / kPhases))).real());
-  return s / kPhases;
+  double fv = 0.0, vv = 0.0;
+  for (int p = 0; p < kPhases; ++p) {
+    const double vp = (amp * std::exp(Complex(0.0, kTwoPi * p / kPhases))).real();
+    const double v = u + vp;
+    fv += std::abs(v) * v * vp;
+    vv += vp * vp;
+  }
+  return vv > 0.0 ? fv / vv : 0.0;
 }
 
 /// Per-strip statistics of the relative velocity over the sea state.

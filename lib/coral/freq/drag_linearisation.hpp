@@ -7,8 +7,9 @@
 ///   Sigma = sum_d w_d int S(omega) Re{v(omega, beta_d) v^H} d omega,
 /// and the drag law |v| v is replaced by E[grad(|v| v)] v (see gaussian_drag.hpp).
 /// Body quadratic damping F_i = -B2_ij |x'_j| x'_j gives B_eq,ij = B2_ij sqrt(8/pi) sigma_j.
-/// Regular wave (harmonic balance): the same gradient averaged over one wave period of
-/// v(phi) = U + Re{V e^{i phi}}; for a scalar without mean this is 8/(3 pi) |V|.
+/// Regular wave (harmonic balance): the least-squares linear fit of the oscillating part of
+/// |v| v over one period of v(phi) = U + Re{V e^{i phi}}; for a scalar without mean this is
+/// 8/(3 pi) |V| (the same factor is used for the quadratic damping matrices).
 #include <functional>
 #include <string>
 #include <vector>

@@ -16,8 +16,10 @@ inline double equivalent_linear_1d(double mean, double sigma) { return 2.0 * exp
 
 /// E[|v| I + v v^T / |v|] for a 2-vector v ~ N(mean, cov). Exact (closed form) when the
 /// distribution is one-dimensional along a line through the origin; otherwise Gauss–Hermite
-/// quadrature in the principal axes (40 x 40 nodes; the integrand is Lipschitz with a single
-/// point singularity, so the error is below 1e-4 relative — see tests/unit/freq).
+/// quadrature in the principal axes (40 x 40 nodes). The integrand has a kink at v = 0, which limits
+/// the rule to about 1e-3 relative (measured: 1.06e-3 isotropic zero mean, 8e-4 anisotropic with a
+/// mean, up to 1e-2 for a nearly one-dimensional covariance that still takes the 2-D branch; see
+/// tests/unit/freq/test_gaussian_drag.cpp).
 Eigen::Matrix2d equivalent_linear_2d(const Eigen::Vector2d& mean, const Eigen::Matrix2d& cov);
 
 }  // namespace coral::freq

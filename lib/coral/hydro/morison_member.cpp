@@ -35,7 +35,8 @@ Mat6 point_matrix_to_body(const Mat3& p, const Vec3& r) {
 CVec6 point_force_to_body(const CVec3& f, const Vec3& r) {
   CVec6 g;
   g.head<3>() = f;
-  g.tail<3>() = r.cast<Complex>().cross(f);
+  // r x f as skew(r) f: Eigen's cross() conjugates its result for complex vectors
+  g.tail<3>() = skew(r).cast<Complex>() * f;
   return g;
 }
 

@@ -102,14 +102,16 @@ TEST(MorisonMember, LongWaveHorizontalExcitationVsAnalyticIntegral) {
     const Complex f5 = Complex(0, 1) * kWater.rho * 2.0 * a * w * w * iz / std::sinh(k * h);
     const Complex f3 = kRg * a * std::cosh(k * (h - t)) / std::cosh(k * h);  // keel face pressure
     const CVec6 f = body.inertia_excitation(w, 0.0);
-    const double tol = 2.0 * (k * dl) * (k * dl) / 24.0 + 1e-13;  // midpoint rule bound
+    // midpoint-rule bounds (x2): dl^2/24 f''/f with f = cosh k(z+h) and f = z cosh k(z+h)
+    const double tol = 2.0 * (k * dl) * (k * dl) / 24.0 + 1e-13;
+    const double tol5 = 2.0 * dl * dl / 24.0 * (k * k + 4.0 * k / t) + 1e-13;
     const double e1 = std::abs(f(0) - f1) / std::abs(f1), e5 = std::abs(f(4) - f5) / std::abs(f5);
     const double e3 = std::abs(f(2) - f3) / std::abs(f3);
     std::printf("column D 8 m T 20 m, omega %.1f (kT %.3f): F1 %.8e vs %.8e (rel %.1e, tol %.1e), "
-                "F5 rel %.1e, F3 keel FK %.10e vs %.10e (rel %.1e)\n",
-                w, k * t, std::abs(f(0)), std::abs(f1), e1, tol, e5, std::abs(f(2)), std::abs(f3), e3);
+                "F5 rel %.1e (tol %.1e), F3 keel FK %.10e vs %.10e (rel %.1e)\n",
+                w, k * t, std::abs(f(0)), std::abs(f1), e1, tol, e5, tol5, std::abs(f(2)), std::abs(f3), e3);
     EXPECT_LE(e1, tol) << "F1 at omega " << w << ": expected " << f1 << ", actual " << f(0);
-    EXPECT_LE(e5, tol) << "F5 at omega " << w << ": expected " << f5 << ", actual " << f(4);
+    EXPECT_LE(e5, tol5) << "F5 at omega " << w << ": expected " << f5 << ", actual " << f(4);
     EXPECT_LE(e3, 1e-12) << "F3 at omega " << w << ": expected " << f3 << ", actual " << f(2);
     EXPECT_LE(std::abs(f(1)) + std::abs(f(3)) + std::abs(f(5)), 1e-9 * std::abs(f1)) << "sway/roll/yaw at heading 0";
   }

@@ -1,6 +1,7 @@
 # Malformed case for tests/cli/bad_inputs.sh (coral-rao must exit 1, write no result).
 # what: body_index 2 of a one-body WAMIT run (shared hemisphere data)
-# expect: wamit_body_index.yaml:18: bodies[0].hydrodynamics.wamit
+# needs: shared
+# expect: wamit_body_index.yaml:19: bodies[0].hydrodynamics.wamit
 # expect: body_index 2
 # expect: holds 1 bodies
 coral: 1
