@@ -35,3 +35,13 @@ foreach(script ${cli_tests})
   set_tests_properties(cli.${tname} PROPERTIES LABELS cli
     ENVIRONMENT "CORAL_BIN=${CMAKE_BINARY_DIR}/bin;CORAL_SOURCE_DIR=${CMAKE_SOURCE_DIR};CORAL_SHARED_DATA=${CORAL_SHARED_DATA}")
 endforeach()
+
+# Regression cases: tests/regression/<case>/run.sh compares a tool run with stored baselines.
+file(GLOB regression_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*/run.sh)
+foreach(script ${regression_cases})
+  get_filename_component(dir ${script} DIRECTORY)
+  get_filename_component(cname ${dir} NAME)
+  add_test(NAME regression.${cname} COMMAND bash ${script})
+  set_tests_properties(regression.${cname} PROPERTIES LABELS regression
+    ENVIRONMENT "CORAL_BIN=${CMAKE_BINARY_DIR}/bin;CORAL_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endforeach()

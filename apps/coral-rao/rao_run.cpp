@@ -75,6 +75,11 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
   if (!c.frequency.defined)
     throw InputError({c.frequency.where.file, std::max(c.frequency.where.line, 1), "analysis.frequency"},
                      "coral-rao needs analysis.frequency (omega or periods, headings_deg)");
+  // stage messages: shown on a terminal or with --progress (the run takes about a second)
+  auto progress = [&](const std::string& m) {
+    if (common.progress) log::info(m);
+  };
+  progress("coral-rao: building the model of " + c.name);
   FrequencyModel model = build_frequency_model(c);
   const freq::FrequencySystem& sys = *model.system;
   const auto range = sys.wamit_range();
@@ -85,6 +90,8 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
   std::vector<double> betas;
   for (double h : c.frequency.headings_deg) betas.push_back(h * kDegToRad);
 
+  progress("natural periods and RAOs on " + std::to_string(c.frequency.omega.size()) + " frequencies x " +
+           std::to_string(betas.size()) + " headings ...");
   const std::vector<freq::NaturalMode> modes = freq::natural_modes(sys);
   freq::ResponseSolver solver(sys, c.frequency.omega, betas);
   std::vector<RaoSet> sets(1);
@@ -99,9 +106,9 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
     r.regular = ss.input.regular;
     r.sea = &ss;
     if (drag) {
-      log::info("sea state " + ss.name + ": linearising drag ...");
+      progress("sea state " + ss.name + ": linearising drag ...");
       r.drag = freq::linearise_drag(sys, ss.input, c.frequency.drag_tolerance, c.frequency.drag_max_iterations);
-      log::info("  " + std::to_string(r.drag.iterations) + " iterations, last change " +
+      progress("  " + std::to_string(r.drag.iterations) + " iterations, last change " +
                 format_number(r.drag.history.empty() ? 0.0 : r.drag.history.back(), 3) +
                 (r.drag.converged ? " (converged)" : " (NOT converged)"));
       RaoSet s;
@@ -122,6 +129,7 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
   write_response_csv(out, seas, channels);
   io::Json summary = rao_summary(c, common, model, modes, seas, channels, opt.duration);
   out.open("summary.json") << summary.dump(2);
+  if (opt.plots) progress("writing plots ...");
   if (opt.plots) write_rao_plots(out, sets, seas, c.frequency.omega, c.frequency.headings_deg, channels, modes, sys);
   out.commit();
   log::info("coral-rao: results in " + common.output_dir.string() + " (" + std::to_string(out.names().size()) + " files)");
