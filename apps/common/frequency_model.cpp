@@ -9,6 +9,7 @@
 #include "coral/core/rotation.hpp"
 #include "coral/core/text.hpp"
 #include "coral/env/spreading.hpp"
+#include "coral/freq/natural_periods.hpp"
 #include "coral/hydro/hydro_database.hpp"
 
 namespace coral::app {
@@ -71,7 +72,25 @@ env::WaveSpectrumSpec spectrum_spec(const io::WaveSpec& w) {
   return s;
 }
 
-SeaState make_sea_state(const io::SeaStateSpec& ss, const io::EnvironmentSpec& env, std::pair<double, double> range) {
+/// Adds kResonancePoints frequencies within +-20 % of every natural frequency that falls inside the
+/// grid, so that lightly damped resonance peaks of |H|^2 S are resolved by the trapezoid rule.
+std::vector<double> refine_at_resonances(std::vector<double> grid, const std::vector<double>& natural_omega) {
+  constexpr size_t kResonancePoints = 401;
+  const double lo = grid.front(), hi = grid.back();
+  for (double wn : natural_omega) {
+    const double a = std::max(lo, 0.8 * wn), b = std::min(hi, 1.2 * wn);
+    if (!(b > a)) continue;
+    for (double w : linspace(a, b, kResonancePoints)) grid.push_back(w);
+  }
+  std::sort(grid.begin(), grid.end());
+  std::vector<double> out;
+  for (double w : grid)
+    if (out.empty() || w - out.back() > 1e-12 * w) out.push_back(w);
+  return out;
+}
+
+SeaState make_sea_state(const io::SeaStateSpec& ss, const io::EnvironmentSpec& env, std::pair<double, double> range,
+                        const std::vector<double>& natural_omega) {
   SeaState out;
   out.name = ss.name;
   out.where = ss.where;
@@ -91,7 +110,9 @@ SeaState make_sea_state(const io::SeaStateSpec& ss, const io::EnvironmentSpec& e
     if (!ss.waves.spreading.type.empty()) throw InputError(ss.waves.spreading.where, "a regular wave cannot be spread");
     out.spreading = "none";
   } else {
-    auto grid = env::spectral_grid(*out.spectrum, kSpectralGridPoints);
+    const double grid_lo = env::energy_range(*out.spectrum, 2.0 * kLowTailFraction).omega_min;
+    const double grid_hi = env::energy_range(*out.spectrum, 2.0 * kHighTailFraction).omega_max;
+    auto grid = linspace(grid_lo, grid_hi, kSpectralGridPoints);
     // keep the grid inside the hydrodynamic data and say how much energy that leaves out
     const double m0 = out.spectrum->moment(0);
     const double lo = std::max(grid.front(), range.first), hi = std::min(grid.back(), range.second);
@@ -99,6 +120,7 @@ SeaState make_sea_state(const io::SeaStateSpec& ss, const io::EnvironmentSpec& e
       throw InputError(ss.where, "the wave spectrum (" + out.spectrum->describe() +
                                      ") lies outside the frequency range of the hydrodynamic data");
     if (lo > grid.front() || hi < grid.back()) grid = linspace(lo, hi, kSpectralGridPoints);
+    grid = refine_at_resonances(std::move(grid), natural_omega);
     out.lost_energy_fraction = m0 > 0 ? 1.0 - (out.spectrum->cumulative(hi) - out.spectrum->cumulative(lo)) / m0 : 0.0;
     if (out.lost_energy_fraction > 0.01)
       log::warning("sea state '" + ss.name + "': " + format_number(100 * out.lost_energy_fraction, 3) +
@@ -220,9 +242,12 @@ FrequencyModel build_frequency_model(const io::Case& c) {
                             " are in the case: the coupling to the others is left out");
   model.system = std::make_unique<freq::FrequencySystem>(std::move(bodies), std::move(groups), water);
   const auto range = model.system->wamit_range();
+  std::vector<double> natural_omega;
+  for (const auto& m : freq::natural_modes(*model.system))
+    if (m.omega > 0) natural_omega.push_back(m.omega);
   for (const auto& ss : c.sea_states) {
     if (ss.waves.spectrum == "none") continue;
-    model.sea_states.push_back(make_sea_state(ss, c.environment, range));
+    model.sea_states.push_back(make_sea_state(ss, c.environment, range, natural_omega));
   }
   for (const auto& p : c.points) model.points.push_back({p.name, c.body_index(p.body), p.point});
   return model;

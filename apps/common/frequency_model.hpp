@@ -32,7 +32,12 @@ struct FrequencyModel {
 };
 
 /// Number of frequencies of the spectral integration grid.
-inline constexpr size_t kSpectralGridPoints = 400;
+inline constexpr size_t kSpectralGridPoints = 1000;
+/// Wave energy left out below / above the integration grid. The low tail is cut far deeper than
+/// the high one: lightly damped resonances below the spectral peak (spar heave and pitch) amplify
+/// the little energy there, while the response above the peak falls off with the RAO.
+inline constexpr double kLowTailFraction = 1e-9;
+inline constexpr double kHighTailFraction = 1e-4;
 
 /// Builds everything from a parsed case (InputError with the case location on bad data).
 FrequencyModel build_frequency_model(const io::Case& c);
