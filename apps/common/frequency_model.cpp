@@ -75,7 +75,7 @@ env::WaveSpectrumSpec spectrum_spec(const io::WaveSpec& w) {
 /// Adds kResonancePoints frequencies within +-20 % of every natural frequency that falls inside the
 /// grid, so that lightly damped resonance peaks of |H|^2 S are resolved by the trapezoid rule.
 std::vector<double> refine_at_resonances(std::vector<double> grid, const std::vector<double>& natural_omega) {
-  constexpr size_t kResonancePoints = 401;
+  constexpr size_t kResonancePoints = 400;  // even: no point falls exactly on the natural frequency
   const double lo = grid.front(), hi = grid.back();
   for (double wn : natural_omega) {
     const double a = std::max(lo, 0.8 * wn), b = std::min(hi, 1.2 * wn);
