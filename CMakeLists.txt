@@ -25,6 +25,8 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options iostreams filesystem system)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # all transforms (Welch spectra, IRFs, QTF synthesis)
 
 # Where the third-party reference data lives (beside the checkout, never copied in).
 set(CORAL_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "shared reference data folder")

@@ -67,6 +67,47 @@ FrequencyAnalysisSpec parse_frequency_analysis(const CaseNode& n) {
   return f;
 }
 
+TimeAnalysisSpec parse_time_analysis(const CaseNode& n) {
+  TimeAnalysisSpec t;
+  t.where = n.where();
+  if (!n.defined()) return t;
+  t.defined = true;
+  n.allow_keys({"sea_state", "duration", "dt", "ramp", "seed", "wave_grid"});
+  t.sea_state = n.str_or("sea_state", "");
+  if (n["duration"].defined()) t.duration = n["duration"].positive(n["duration"].quantity(dim::time), "s");
+  if (n["dt"].defined()) t.dt = n["dt"].positive(n["dt"].quantity(dim::time), "s");
+  if (t.dt > t.duration) n["dt"].fail("time step is longer than the duration");
+  if (n["ramp"].defined()) t.ramp = n["ramp"].non_negative(n["ramp"].quantity(dim::time), "s");
+  if (t.ramp >= t.duration) n["ramp"].fail("ramp must be shorter than the duration");
+  t.seed = n.integer_or("seed", 1);
+  CaseNode g = n["wave_grid"];
+  t.wave_grid.where = g.defined() ? g.where() : n.where();
+  if (g.defined()) {
+    g.allow_keys({"omega_min", "omega_max", "method", "n", "amplitudes"});
+    WaveGridSpec& w = t.wave_grid;
+    if (g["omega_min"].defined()) w.omega_min = g["omega_min"].positive(g["omega_min"].quantity(dim::angular_frequency), "rad/s");
+    if (g["omega_max"].defined()) w.omega_max = g["omega_max"].positive(g["omega_max"].quantity(dim::angular_frequency), "rad/s");
+    if (!(w.omega_max > w.omega_min)) g["omega_max"].fail("must be greater than omega_min");
+    if (g["method"].defined()) {
+      w.method = g["method"].str();
+      if (w.method != "record-length" && w.method != "equal-energy" && w.method != "jittered")
+        g["method"].fail("'" + w.method + "' is not one of: record-length equal-energy jittered");
+    }
+    if (w.method != "record-length") {
+      w.n = static_cast<int>(g.required("n").integer());
+      if (w.n < 1 || w.n > 1000000) g["n"].fail("must be in [1, 1000000]");
+    } else if (g["n"].defined()) {
+      g["n"].fail("record-length grids take their size from the duration (d omega = 2 pi / duration); drop n");
+    }
+    if (g["amplitudes"].defined()) {
+      const std::string a = g["amplitudes"].str();
+      if (a != "deterministic" && a != "rayleigh") g["amplitudes"].fail("must be 'deterministic' or 'rayleigh'");
+      w.rayleigh_amplitudes = a == "rayleigh";
+    }
+  }
+  return t;
+}
+
 OutputPointSpec parse_output_point(const CaseNode& n) {
   OutputPointSpec p;
   p.where = n.where();
@@ -75,6 +116,12 @@ OutputPointSpec parse_output_point(const CaseNode& n) {
   p.body = n.required("body").str();
   p.point = n.required("point").vec3(dim::length);
   return p;
+}
+
+int Case::sea_state_index(const std::string& n) const {
+  for (size_t i = 0; i < sea_states.size(); ++i)
+    if (sea_states[i].name == n) return static_cast<int>(i);
+  return -1;
 }
 
 int Case::body_index(const std::string& n) const {
@@ -102,7 +149,14 @@ Case parse_case(const CaseNode& root) {
   if (a.defined()) {
     a.allow_keys({"frequency", "time"});
     c.frequency = parse_frequency_analysis(a["frequency"]);
-    if (a["time"].defined()) c.unparsed_sections.push_back("analysis.time");
+    c.time = parse_time_analysis(a["time"]);
+    if (c.time.defined) {
+      if (c.time.sea_state.empty()) {
+        if (!c.sea_states.empty()) c.time.sea_state = c.sea_states.front().name;
+      } else if (c.sea_state_index(c.time.sea_state) < 0) {
+        a["time"]["sea_state"].fail("no sea state named '" + c.time.sea_state + "'");
+      }
+    }
   }
   CaseNode o = root["outputs"];
   if (o.defined()) {

@@ -130,6 +130,31 @@ struct FrequencyAnalysisSpec {
   SourceLocation where;
 };
 
+/// How the irregular sea of a time-domain run is discretised (`analysis.time.wave_grid`).
+struct WaveGridSpec {
+  double omega_min = 0.2;          ///< [rad/s]
+  double omega_max = 2.5;          ///< [rad/s]
+  /// record-length: d omega = 2 pi / duration (every sum is an inverse FFT, the record does not
+  /// repeat within its duration); equal-energy: n components of equal energy; jittered: n
+  /// uniform bins with a random frequency inside each.
+  std::string method = "record-length";
+  int n = 0;                       ///< number of components (equal-energy, jittered)
+  bool rayleigh_amplitudes = false;///< random (Rayleigh) amplitudes instead of deterministic ones
+  SourceLocation where;
+};
+
+/// `analysis.time`: the time-domain run (coral-env, coral-qtf, coral-sim).
+struct TimeAnalysisSpec {
+  bool defined = false;
+  std::string sea_state;           ///< name of the sea state that drives the run (default: the first)
+  double duration = 10800.0;       ///< [s]
+  double dt = 0.05;                ///< [s]
+  double ramp = 0.0;               ///< [s]
+  long seed = 1;
+  WaveGridSpec wave_grid;
+  SourceLocation where;
+};
+
 struct OutputPointSpec {
   std::string name, body;
   Vec3 point = Vec3::Zero();           ///< body frame [m]
@@ -143,11 +168,14 @@ struct Case {
   std::vector<SeaStateSpec> sea_states;
   std::vector<BodySpec> bodies;
   FrequencyAnalysisSpec frequency;
+  TimeAnalysisSpec time;
   std::vector<OutputPointSpec> points;
   std::vector<std::string> unparsed_sections;  ///< present sections this version does not read (lines, ...)
 
   /// Index of a body by name, or -1.
   int body_index(const std::string& name) const;
+  /// Index of a sea state by name, or -1.
+  int sea_state_index(const std::string& name) const;
 };
 
 /// Parses and validates a whole case (throws InputError with location).

@@ -8,5 +8,6 @@ namespace coral::io {
 EnvironmentSpec parse_environment(const CaseNode& node, std::vector<SeaStateSpec>& sea_states);
 BodySpec parse_body(const CaseNode& node);
 FrequencyAnalysisSpec parse_frequency_analysis(const CaseNode& node);
+TimeAnalysisSpec parse_time_analysis(const CaseNode& node);
 OutputPointSpec parse_output_point(const CaseNode& node);
 }  // namespace coral::io
