@@ -3,7 +3,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 file(GLOB app_common_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 add_library(coral_app_common STATIC ${app_common_srcs})
 target_include_directories(coral_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(coral_app_common PUBLIC coral_freq coral_report coral_io Boost::program_options)
+target_link_libraries(coral_app_common PUBLIC coral_freq coral_report coral_io coral_lines Boost::program_options)
 
 file(GLOB tool_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/coral-*)
 foreach(dir ${tool_dirs})

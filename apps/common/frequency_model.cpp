@@ -8,6 +8,7 @@
 #include "coral/core/log.hpp"
 #include "coral/core/rotation.hpp"
 #include "coral/core/text.hpp"
+#include "common/sea_state_build.hpp"
 #include "coral/env/spreading.hpp"
 #include "coral/freq/natural_periods.hpp"
 #include "coral/hydro/hydro_database.hpp"
@@ -56,22 +57,6 @@ hydro::MorisonMember make_member(const io::MorisonMemberSpec& s, bool on_wamit_b
   return m;
 }
 
-env::WaveSpectrumSpec spectrum_spec(const io::WaveSpec& w) {
-  env::WaveSpectrumSpec s;
-  auto t = env::parse_wave_spectrum_type(w.spectrum);
-  if (!t) throw InputError(w.where, "unknown spectrum '" + w.spectrum + "'");
-  s.type = *t;
-  s.hs = w.hs;
-  s.tp = w.tp;
-  if (w.gamma) s.gamma = *w.gamma;
-  s.table_omega = w.table_omega;
-  s.table_s = w.table_s;
-  s.height = w.height;
-  s.period = w.period;
-  s.where = w.where;
-  return s;
-}
-
 /// Adds kResonancePoints frequencies within +-20 % of every natural frequency that falls inside the
 /// grid, so that lightly damped resonance peaks of |H|^2 S are resolved by the trapezoid rule.
 std::vector<double> refine_at_resonances(std::vector<double> grid, const std::vector<double>& natural_omega) {
@@ -94,7 +79,7 @@ SeaState make_sea_state(const io::SeaStateSpec& ss, const io::EnvironmentSpec& e
   SeaState out;
   out.name = ss.name;
   out.where = ss.where;
-  out.spectrum = env::make_wave_spectrum(spectrum_spec(ss.waves));
+  out.spectrum = wave_spectrum_of(ss.waves);
   freq::SeaInput& in = out.input;
   in.name = ss.name;
   const double theta0 = ss.waves.heading_deg * kDegToRad;
@@ -133,19 +118,9 @@ SeaState make_sea_state(const io::SeaStateSpec& ss, const io::EnvironmentSpec& e
       in.weight[k] = 0.5 * (left + right);
       in.density.push_back(out.spectrum->density(grid[k]));
     }
-    env::SpreadingSpec sp;
-    sp.where = ss.waves.spreading.where;
-    if (ss.waves.spreading.type.empty()) sp.type = env::SpreadingType::none;
-    else {
-      sp.type = *env::parse_spreading_type(ss.waves.spreading.type);
-      sp.s = ss.waves.spreading.s;
-      sp.s_max = ss.waves.spreading.s;
-      sp.wind_speed = ss.waves.spreading.wind_speed;
-    }
-    const env::DirectionalSpreading spreading =
-        env::make_spreading(sp, theta0, out.spectrum->omega_peak(), env.gravity);
+    const env::DirectionalSpreading spreading = spreading_of(ss.waves, *out.spectrum, env.gravity);
     out.spreading = spreading.describe();
-    const size_t ndir = sp.type == env::SpreadingType::none ? 1 : static_cast<size_t>(ss.waves.spreading.directions);
+    const size_t ndir = ss.waves.spreading.type.empty() ? 1 : static_cast<size_t>(ss.waves.spreading.directions);
     const auto bins0 = spreading.discretise(ndir, grid[0]);
     for (const auto& b : bins0) in.beta.push_back(b.theta);
     in.beta_weight.assign(in.beta.size(), std::vector<double>(grid.size(), 0.0));

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Every template is parsed and run by coral-rao; its result files exist and hold numbers.
+# Every template is parsed and run by its tool (coral-rao unless the template's header says
+# `# tool: coral-<name>`); coral-rao results are checked in detail, the other tools' templates
+# must run and have their own CLI tests (tests/cli/coral_<name>.sh).
 set -u
 bin="${CORAL_BIN:?}"
 src="${CORAL_SOURCE_DIR:?}"
@@ -13,6 +15,12 @@ check() {  # check <condition-description> <command...>
 for case_file in "$src"/templates/*.yaml; do
   name=$(basename "$case_file" .yaml)
   out="$tmp/$name"
+  tool=$(sed -n 's/^# tool: *\(coral-[a-z]*\).*/\1/p' "$case_file" | head -1)
+  if [ -n "$tool" ] && [ "$tool" != coral-rao ]; then
+    if "$bin/$tool" "$case_file" -o "$out" -q > "$tmp/$name.log" 2>&1; then echo "ok: $name ($tool)"
+    else echo "FAIL: $name: $tool exit code $?"; cat "$tmp/$name.log"; fail=1; fi
+    continue
+  fi
   "$bin/coral-rao" "$case_file" -o "$out" -q > "$tmp/$name.log" 2>&1
   rc=$?
   if [ $rc -ne 0 ]; then echo "FAIL: $name: coral-rao exit code $rc (expected 0)"; cat "$tmp/$name.log"; fail=1; continue; fi

@@ -172,7 +172,9 @@ Case parse_case(const CaseNode& root) {
       }
     }
   }
-  for (const char* s : {"line_types", "lines", "connectors", "events"})
+  c.line_types = parse_line_types(root["line_types"], c.environment);
+  c.lines = parse_lines(root["lines"], c.line_types, c.environment, c.bodies);
+  for (const char* s : {"connectors", "events"})
     if (root[s].defined()) c.unparsed_sections.push_back(s);
   return c;
 }

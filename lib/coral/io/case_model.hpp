@@ -11,6 +11,7 @@
 
 #include "coral/core/error.hpp"
 #include "coral/core/types.hpp"
+#include "coral/io/case_lines.hpp"
 
 namespace coral::io {
 
@@ -170,6 +171,8 @@ struct Case {
   FrequencyAnalysisSpec frequency;
   TimeAnalysisSpec time;
   std::vector<OutputPointSpec> points;
+  std::vector<LineTypeSpec> line_types;
+  std::vector<LineSpec> lines;
   std::vector<std::string> unparsed_sections;  ///< present sections this version does not read (lines, ...)
 
   /// Index of a body by name, or -1.
