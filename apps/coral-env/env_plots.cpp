@@ -5,17 +5,13 @@
 #include <cmath>
 
 #include "coral/core/text.hpp"
+#include "common/file_names.hpp"
 #include "coral/report/plot.hpp"
 
 namespace coral::app {
 
 namespace {
 
-std::string file_safe(const std::string& s) {
-  std::string o;
-  for (char ch : s) o += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_') ? ch : '_';
-  return o;
-}
 
 report::Figure history(const std::vector<double>& x, double dt, double excerpt, const std::string& title,
                        const std::string& ylabel) {

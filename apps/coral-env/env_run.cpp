@@ -15,7 +15,6 @@ namespace coral::app {
 
 namespace {
 
-io::Json finite_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(); }
 
 /// Welch estimate of `x`, target density on its grid and the 90 % band check.
 template <class Target>
@@ -53,8 +52,8 @@ io::Json statistics_json(const post::TimeStatistics& s) {
   io::Json j = io::Json::object();
   j["mean"] = s.mean;
   j["std"] = s.std;
-  j["skewness"] = finite_or_null(s.skewness);
-  j["kurtosis"] = finite_or_null(s.kurtosis);
+  j["skewness"] = io::Json(s.skewness);
+  j["kurtosis"] = io::Json(s.kurtosis);
   j["min"] = s.min;
   j["max"] = s.max;
   j["se_mean"] = s.se_mean;
@@ -219,7 +218,7 @@ void run_env(const CommonOptions& common, const EnvRunOptions& opt) {
       wj["tp_target_s"] = sp.tp();
       wj["tp_realised_welch_s"] = w.tp_welch;
       wj["tz_target_in_band_s"] = w.target_band_m2 > 0 ? io::Json(kTwoPi * std::sqrt(w.target_band_m0 / w.target_band_m2)) : io::Json();
-      wj["tz_realised_upcrossing_s"] = finite_or_null(w.tz_upcrossing);
+      wj["tz_realised_upcrossing_s"] = io::Json(w.tz_upcrossing);
       wj["statistics"] = statistics_json(w.stats);
       wj["spectrum_check"] = band_json(w.spectrum);
       if (!sp.is_regular() && w.spectrum.fraction_inside < 0.9)

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "coral/core/text.hpp"
+#include "common/file_names.hpp"
 #include "coral/report/plot.hpp"
 #include "irf_run.hpp"
 
@@ -11,11 +12,6 @@ namespace coral::app {
 
 namespace {
 
-std::string file_safe(const std::string& s) {
-  std::string o;
-  for (char ch : s) o += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_') ? ch : '_';
-  return o;
-}
 
 /// Unit of a diagonal term: power 0 -> K [N/(m/s)/s], 1 -> B [N s/m], 2 -> A [N s^2/m] (rotations: N m, rad).
 std::string unit_label(size_t i, int power) {

@@ -11,7 +11,6 @@ namespace {
 
 std::string drift_unit(size_t dof) { return dof % 6 < 3 ? "N/m^2" : "N m/m^2"; }
 
-io::Json finite_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(); }
 
 double std_of(const VecX& v) {
   if (v.size() == 0) return 0.0;
@@ -158,9 +157,9 @@ io::Json qtf_summary(const io::Case& c, const CommonOptions& common, const QtfRu
           } else {
             const auto& sp = s.spectra[gi];
             diag = diag || sp.diagonal_heading;
-            d["mean_drift"] = finite_or_null(sp.mean[slot]);
-            d["slow_drift_std"] = g.difference ? finite_or_null(sp.slow_std[slot]) : io::Json();
-            d["sum_frequency_std"] = g.sum ? finite_or_null(sp.sum_std[slot]) : io::Json();
+            d["mean_drift"] = io::Json(sp.mean[slot]);
+            d["slow_drift_std"] = g.difference ? io::Json(sp.slow_std[slot]) : io::Json();
+            d["sum_frequency_std"] = g.sum ? io::Json(sp.sum_std[slot]) : io::Json();
           }
           d["method"] = g.method;
           bo[dof_name(static_cast<int>(k))] = d;

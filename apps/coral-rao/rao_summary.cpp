@@ -10,7 +10,6 @@
 namespace coral::app {
 
 namespace {
-io::Json finite_or_null(double v) { return std::isfinite(v) ? io::Json(v) : io::Json(); }
 
 std::string dof_label(size_t i) { return "body" + std::to_string(i / 6 + 1) + "." + dof_name(static_cast<int>(i % 6)); }
 
@@ -105,7 +104,7 @@ io::Json rao_summary(const io::Case& c, const CommonOptions& common, const Frequ
   for (size_t i = 0; i < modes.size(); ++i) {
     io::Json m = io::Json::object();
     m["mode"] = static_cast<long>(i + 1);
-    m["period_s"] = finite_or_null(modes[i].period);
+    m["period_s"] = io::Json(modes[i].period);
     m["body"] = sys.bodies()[static_cast<size_t>(modes[i].body)].name;
     m["dof"] = dof_name(modes[i].dof);
     m["energy_share"] = modes[i].energy_share;
@@ -141,10 +140,10 @@ io::Json rao_summary(const io::Case& c, const CommonOptions& common, const Frequ
       if (s.regular) {
         r["amplitude"] = cr.amplitude;
       } else {
-        r["std"] = finite_or_null(cr.stats.sigma);
-        r["significant_amplitude"] = finite_or_null(cr.stats.significant_amplitude);
-        r["tz_s"] = finite_or_null(cr.stats.tz);
-        r["mpm_3h"] = finite_or_null(cr.stats.mpm);
+        r["std"] = io::Json(cr.stats.sigma);
+        r["significant_amplitude"] = io::Json(cr.stats.significant_amplitude);
+        r["tz_s"] = io::Json(cr.stats.tz);
+        r["mpm_3h"] = io::Json(cr.stats.mpm);
       }
       resp.push_back(r);
     }
