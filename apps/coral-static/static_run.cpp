@@ -1,11 +1,16 @@
 #include "static_run.hpp"
 
+#include <algorithm>
+
+#include "body_output.hpp"
+#include "body_statics.hpp"
 #include "coral/core/log.hpp"
 #include "coral/io/csv.hpp"
 #include "coral/io/json.hpp"
 #include "coral/io/output_set.hpp"
 #include "coral/lines/line_statics.hpp"
-#include "static_model.hpp"
+#include "offset_curve.hpp"
+#include "common/line_model_build.hpp"
 
 namespace coral::app {
 
@@ -24,12 +29,72 @@ io::Json end_json(const lines::EndForce& f, const lines::LineEnd& e) {
   return o;
 }
 
+io::Json line_json(const io::LineSpec& spec, const lines::LineModel& m, const lines::StaticSolution& s) {
+  io::Json o = io::Json::object();
+  o["name"] = m.name;
+  o["length_m"] = m.total_length();
+  o["elements"] = static_cast<double>(m.element_count());
+  o["end_a"] = end_json(s.end_a, m.end_a);
+  o["end_b"] = end_json(s.end_b, m.end_b);
+  o["laid_length_m"] = s.laid_length;
+  o["min_tension_N"] = s.min_tension;
+  o["min_tension_s_m"] = s.min_tension_s;
+  const LineCapacity cap = line_capacity(spec, m, s);
+  o["max_tension_N"] = cap.max_tension;
+  o["mbl_N"] = cap.mbl > 0.0 ? io::Json(cap.mbl) : io::Json();
+  o["safety_factor"] = cap.mbl > 0.0 ? io::Json(cap.safety_factor) : io::Json();
+  o["anchor_uplift_N"] = cap.has_anchor ? io::Json(cap.anchor_uplift) : io::Json();
+  io::Json conv = io::Json::object();
+  conv["iterations"] = static_cast<double>(s.report.iterations);
+  conv["load_steps"] = static_cast<double>(s.report.load_steps);
+  conv["scaled_residual"] = s.report.residual;
+  conv["start"] = s.report.start;
+  o["convergence"] = conv;
+  if (!spec.tension_at.empty()) {
+    io::Json ta = io::Json::array();
+    for (double f : spec.tension_at) {
+      io::Json p = io::Json::object();
+      p["fraction"] = f;
+      p["tension_N"] = lines::tension_at(m, s.y, f * m.total_length());
+      ta.push_back(p);
+    }
+    o["tension_at"] = ta;
+  }
+  return o;
+}
+
 }  // namespace
 
 void run_static(const CommonOptions& common, const StaticRunOptions& opt) {
   const io::Case c = io::read_case(common.case_file, common.overrides);
   if (c.lines.empty())
     throw ConfigError("coral-static: the case defines no lines (section `lines`)");
+  // Moored bodies first: their equilibrium gives the shapes of the lines they carry.
+  std::vector<MooredBody> bodies;
+  std::vector<BodyEquilibrium> eqs;
+  std::vector<int> line_owner(c.lines.size(), -1), line_slot(c.lines.size(), -1);
+  size_t loaded = 0;
+  if (opt.moored) {
+    bodies = build_moored_bodies(c, opt.sea_state, opt.remove_line);
+    if (bodies.empty()) throw ConfigError("coral-static --moored: no line ends on a body");
+    if (!opt.body.empty()) {
+      auto it = std::find_if(bodies.begin(), bodies.end(), [&](const MooredBody& b) { return b.name == opt.body; });
+      if (it == bodies.end()) throw InputError({"--body", 0, ""}, "no moored body named '" + opt.body + "'");
+      loaded = static_cast<size_t>(it - bodies.begin());
+    }
+    for (size_t k = 0; k < bodies.size(); ++k) {
+      for (size_t j = 0; j < bodies[k].case_lines.size(); ++j) {
+        line_owner[bodies[k].case_lines[j]] = static_cast<int>(k);
+        line_slot[bodies[k].case_lines[j]] = static_cast<int>(j);
+      }
+      eqs.push_back(solve_body_equilibrium(bodies[k], k == loaded ? opt.force : Vec6::Zero()));
+      log::info("body '" + bodies[k].name + "': equilibrium in " + std::to_string(eqs.back().iterations) +
+                " Newton iterations, offset [" + std::to_string(eqs.back().offset[0]) + ", " +
+                std::to_string(eqs.back().offset[1]) + ", " + std::to_string(eqs.back().offset[2]) + "] m");
+    }
+  } else if (!opt.remove_line.empty() || opt.offset_curve || opt.force != Vec6::Zero()) {
+    throw ConfigError("coral-static: --force, --remove-line and --offset-direction need --moored");
+  }
   io::OutputSet out(common.output_dir);
   io::CsvWriter shapes(out.open("line_shapes.csv"),
                        {"line", "s_m", "x_m", "y_m", "z_m", "tension_N", "wall_tension_N"});
@@ -37,37 +102,23 @@ void run_static(const CommonOptions& common, const StaticRunOptions& opt) {
   summary["case"] = c.name;
   summary["command"] = command_line(common);
   summary["sea_state"] = opt.sea_state.empty() ? io::Json() : io::Json(opt.sea_state);
+  summary["condition"] = opt.remove_line.empty() ? io::Json("intact") : io::Json("damaged: line '" + opt.remove_line + "' removed");
   io::Json jl = io::Json::array();
   for (size_t i = 0; i < c.lines.size(); ++i) {
-    const lines::LineModel m = build_line_model(c, i, opt.sea_state);
-    if (common.progress) log::info("line '" + m.name + "': " + std::to_string(m.element_count()) + " elements");
-    const lines::StaticSolution s = lines::solve_statics(m);
-    io::Json o = io::Json::object();
-    o["name"] = m.name;
-    o["length_m"] = m.total_length();
-    o["elements"] = static_cast<double>(m.element_count());
-    o["end_a"] = end_json(s.end_a, m.end_a);
-    o["end_b"] = end_json(s.end_b, m.end_b);
-    o["laid_length_m"] = s.laid_length;
-    o["min_tension_N"] = s.min_tension;
-    o["min_tension_s_m"] = s.min_tension_s;
-    io::Json conv = io::Json::object();
-    conv["iterations"] = static_cast<double>(s.report.iterations);
-    conv["load_steps"] = static_cast<double>(s.report.load_steps);
-    conv["scaled_residual"] = s.report.residual;
-    conv["start"] = s.report.start;
-    o["convergence"] = conv;
-    if (!c.lines[i].tension_at.empty()) {
-      io::Json ta = io::Json::array();
-      for (double f : c.lines[i].tension_at) {
-        io::Json p = io::Json::object();
-        p["fraction"] = f;
-        p["tension_N"] = lines::tension_at(m, s.y, f * m.total_length());
-        ta.push_back(p);
-      }
-      o["tension_at"] = ta;
+    if (c.lines[i].name == opt.remove_line) continue;
+    lines::LineModel m;
+    lines::StaticSolution s;
+    if (line_owner[i] >= 0) {
+      const size_t k = static_cast<size_t>(line_owner[i]), j = static_cast<size_t>(line_slot[i]);
+      m = bodies[k].mooring.line(j).model;
+      (bodies[k].mooring.line(j).body_end == 0 ? m.end_a : m.end_b).position = eqs[k].mooring.lines[j].attachment;
+      s = eqs[k].mooring.lines[j].solution;
+    } else {
+      m = build_line_model(c, i, opt.sea_state);
+      if (common.progress) log::info("line '" + m.name + "': " + std::to_string(m.element_count()) + " elements");
+      s = lines::solve_statics(m);
     }
-    jl.push_back(o);
+    jl.push_back(line_json(c.lines[i], m, s));
     for (const lines::LineSample& p : lines::sample_line(m, s.y, opt.samples_per_element))
       shapes.row({m.name, p.s, p.r.x(), p.r.y(), p.r.z(), p.tension, p.wall_tension});
     log::info("line '" + m.name + "': fairlead/end_b tension " + std::to_string(s.end_b.tension / 1e3) +
@@ -75,6 +126,17 @@ void run_static(const CommonOptions& common, const StaticRunOptions& opt) {
               " m (" + std::to_string(s.report.iterations) + " Newton iterations)");
   }
   summary["lines"] = jl;
+  if (opt.moored) {
+    io::Json jb = io::Json::array();
+    for (size_t k = 0; k < bodies.size(); ++k) jb.push_back(body_json(bodies[k], eqs[k]));
+    summary["bodies"] = jb;
+    write_stiffness_csv(out.open("stiffness.csv"), bodies, eqs);
+    if (opt.offset_curve) {
+      std::vector<std::string> names;
+      for (size_t j : bodies[loaded].case_lines) names.push_back(c.lines[j].name);
+      write_offset_curve(out, bodies[loaded], opt.force, {opt.offset_direction_deg, opt.max_force, opt.steps}, names);
+    }
+  }
   out.open("equilibrium.json") << summary.dump(2) << "\n";
   out.commit();
 }

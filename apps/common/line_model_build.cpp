@@ -1,4 +1,4 @@
-#include "static_model.hpp"
+#include "common/line_model_build.hpp"
 
 #include "coral/core/rotation.hpp"
 

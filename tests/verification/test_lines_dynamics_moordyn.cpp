@@ -1,0 +1,165 @@
+// Fairlead-driven dynamics of MoorDyn's chain validation cases (shared/data/mooring/moordyn_chain):
+// the FE line (Newmark average acceleration) driven by the fairlead records QuasiStatic/ZZP1_A*.txt
+// against the reference fairlead tension histories QuasiStatic/WD*_Chain_ZZP1_A*.txt.
+//
+// File formats (REFERENCE_VALUES.md and MoorDyn's tests/quasi_static_chain.cpp protocol):
+//   ZZP1_A*.txt: tab separated, col0 time [s] from −10 s (ramp-in), cols 1–3 fairlead x, y, z
+//                displacement [m] (MoorDyn passes cols 1..3 as x, y, z): only col3 (z, heave) is
+//                non-zero, A1: 2 m, A2: 5 m amplitude, period 10 s.
+//   WD*_Chain_ZZP1_A*.txt: col0 time [s] 0..20, col3 fairlead tension [kN], col4 anchor tension [kN].
+// MoorDyn's criterion: max_t |(T − T_static) − (T_ref − T_ref,static)| ≤ 0.15 · 2 max_t |T_ref − T_ref,static|
+// with T_ref,static the quasi-static codes' value of REFERENCE_VALUES.md. We check the peak-to-peak
+// of the fairlead tension over t ∈ [0, 20] s within 15 % (the criterion) and print both.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "coral/lines/line_dynamics.hpp"
+
+using namespace coral;
+using namespace coral::lines;
+
+namespace {
+
+const std::string kDir = std::string(CORAL_SHARED_DATA) + "/mooring/moordyn_chain/";
+
+std::vector<std::vector<double>> read_table(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  std::vector<std::vector<double>> rows;
+  for (std::string l; std::getline(in, l);) {
+    std::istringstream is(l);
+    std::vector<double> r;
+    for (double v; is >> v;) r.push_back(v);
+    if (!r.empty()) rows.push_back(r);
+  }
+  return rows;
+}
+
+/// The MoorDyn items of WD*_Chain.txt these runs need (line type row, points, line, options).
+struct ChainCase {
+  double d = 0, mass = 0, ea = 0, cd = 0, ca = 0, cdax = 0, caax = 0, length = 0;
+  int segments = 0;
+  Vec3 fixed = Vec3::Zero(), vessel = Vec3::Zero();
+  std::map<std::string, double> opt;
+};
+
+ChainCase read_chain(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot open " << path;
+  ChainCase c;
+  std::string section;
+  for (std::string l; std::getline(in, l);) {
+    if (l.find("---") != std::string::npos) {
+      section = l.find("LINE TYPES") != std::string::npos ? "types"
+                : l.find("POINT") != std::string::npos    ? "points"
+                : l.find("LINES") != std::string::npos    ? "lines"
+                : l.find("OPTIONS") != std::string::npos  ? "options"
+                                                          : "";
+      continue;
+    }
+    std::istringstream is(l);
+    std::vector<std::string> w;
+    for (std::string t; is >> t;) w.push_back(t);
+    if (w.empty()) continue;
+    try {
+      if (section == "types" && w.size() >= 10 && w[0] != "TypeName" && w[0][0] != '(') {
+        c.d = std::stod(w[1]), c.mass = std::stod(w[2]), c.ea = std::stod(w[3]);
+        c.cd = std::stod(w[6]), c.ca = std::stod(w[7]), c.cdax = std::stod(w[8]), c.caax = std::stod(w[9]);
+      } else if (section == "points" && w.size() >= 5 && (w[1] == "Fixed" || w[1] == "Vessel")) {
+        (w[1] == "Fixed" ? c.fixed : c.vessel) = Vec3(std::stod(w[2]), std::stod(w[3]), std::stod(w[4]));
+      } else if (section == "lines" && w.size() >= 6 && w[0] != "ID" && w[0][0] != '(') {
+        c.length = std::stod(w[4]), c.segments = std::stoi(w[5]);
+      } else if (section == "options" && w.size() >= 2) {
+        c.opt[w[1]] = std::stod(w[0]);
+      }
+    } catch (...) {
+    }
+  }
+  return c;
+}
+
+LineModel build(const ChainCase& c, int elements) {
+  LineModel m;
+  m.name = "chain";
+  LineType t;
+  t.name = "chain";
+  t.diameter = c.d;
+  t.mass_per_length = c.mass;
+  t.displaced_area = 0.25 * kPi * c.d * c.d;  // MoorDyn: volume-equivalent cylinder
+  t.ea = c.ea;
+  t.cd = c.cd;
+  t.ca = c.ca;
+  t.cd_axial = c.cdax;
+  t.ca_axial = c.caax;
+  m.types = {t};
+  m.segments = {{0, c.length, elements}};
+  m.end_a = {LineEnd::Kind::kPinned, c.fixed, Vec3::UnitZ(), "anchor"};
+  m.end_b = {LineEnd::Kind::kPinned, c.vessel, Vec3::UnitZ(), "fairlead"};
+  m.environment.water_density = c.opt.at("WtrDnsty");
+  m.seabed.enabled = true;
+  m.seabed.depth = c.opt.at("WtrDpth");
+  // kBot [Pa/m] and cBot [Pa s/m] act on the diameter: per metre of line.
+  m.seabed.stiffness = c.opt.at("kBot") * c.d;
+  m.seabed.damping = c.opt.at("cBot") * c.d;
+  m.build();
+  return m;
+}
+
+struct Result {
+  double p2p = 0, p2p_ref = 0, moordyn_error = 0, seconds = 0;
+};
+
+Result run_case(const std::string& depth, const std::string& motion, double static_ref_kN, double dt, double t_end) {
+  const ChainCase c = read_chain(kDir + "WD" + depth + "_Chain.txt");
+  const LineModel m = build(c, c.segments);
+  const EndMotion mo = EndMotion::read(kDir + "QuasiStatic/" + motion + ".txt");
+  const auto ref = read_table(kDir + "QuasiStatic/WD" + depth + "_Chain_" + motion + ".txt");
+  DynamicOptions opt;
+  opt.dt = dt;
+  opt.axial_damping_ratio = 1.0;  // the case's BA/-zeta = -1: critically damped segments
+  const auto t0 = std::chrono::steady_clock::now();
+  const int every = static_cast<int>(std::lround(0.1 / dt));
+  const TensionHistory h = simulate(m, mo, mo.start_time(), t_end, opt, every);
+  Result r;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double T0 = h.statics.end_b.tension, Tr0 = static_ref_kN * 1e3;
+  double lo = 1e300, hi = -1e300, lo_r = 1e300, hi_r = -1e300, err = 0, ref_amp = 0;
+  for (size_t i = 0; i < h.time.size(); ++i) {
+    if (h.time[i] < -1e-9) continue;
+    const size_t k = static_cast<size_t>(std::lround(h.time[i] / 0.1));
+    if (k >= ref.size()) break;
+    EXPECT_NEAR(ref[k][0], h.time[i], 1e-6) << "reference time grid";
+    const double T = h.top[i], Tr = 1e3 * ref[k][3];
+    lo = std::min(lo, T), hi = std::max(hi, T), lo_r = std::min(lo_r, Tr), hi_r = std::max(hi_r, Tr);
+    err = std::max(err, std::abs((T - T0) - (Tr - Tr0)));
+    ref_amp = std::max(ref_amp, std::abs(Tr - Tr0));
+  }
+  r.p2p = hi - lo;
+  r.p2p_ref = hi_r - lo_r;
+  r.moordyn_error = err / (2.0 * ref_amp);
+  std::printf("  WD%s %s: static %.1f kN (ref %.1f); fairlead T peak-to-peak %.1f kN, ref %.1f kN (%+.1f %%); "
+              "MoorDyn error measure %.3f; %d Newton iterations, %.1f s\n",
+              depth.c_str(), motion.c_str(), T0 / 1e3, static_ref_kN, r.p2p / 1e3, r.p2p_ref / 1e3,
+              100.0 * (r.p2p / r.p2p_ref - 1.0), r.moordyn_error, h.iterations, r.seconds);
+  return r;
+}
+
+}  // namespace
+
+TEST(LinesDynamicsMoorDyn, WD0200FairleadHeaveTensionRange) {
+  // Whole record: −10 s ramp-in, 20 s compared; dt = 0.02 s.
+  for (const char* motion : {"ZZP1_A1", "ZZP1_A2"}) {
+    const Result r = run_case("0200", motion, 2065.4, 0.02, 20.0);
+    EXPECT_LT(r.moordyn_error, 0.15) << motion << ": MoorDyn's error measure (max deviation / 2 max |T_ref - T_ref,static|)";
+    EXPECT_LT(std::abs(r.p2p / r.p2p_ref - 1.0), 0.15)
+        << motion << ": peak-to-peak fairlead tension expected " << r.p2p_ref << " N ± 15 %, got " << r.p2p;
+  }
+}
