@@ -182,17 +182,7 @@ LineDynamics::LineDynamics(const LineModel& model, const VecX& y_static, const D
   J_ = Ks_;
   kd_.assign(static_cast<size_t>(J_.nonZeros()), 0.0);
   const int ne = model_.element_count();
-  slot_.resize(static_cast<size_t>(ne) * 225);
-  for (int e = 0; e < ne; ++e)
-    for (int j = 0; j < 15; ++j) {
-      const int col = 8 * e + j;
-      const int* begin = J_.innerIndexPtr() + J_.outerIndexPtr()[col];
-      const int* end = J_.innerIndexPtr() + J_.outerIndexPtr()[col + 1];
-      for (int i = 0; i < 15; ++i) {
-        const int* p = std::lower_bound(begin, end, 8 * e + i);
-        slot_[static_cast<size_t>(e) * 225 + static_cast<size_t>(i * 15 + j)] = static_cast<int>(p - J_.innerIndexPtr());
-      }
-    }
+  slot_ = element_value_slots(J_, ne);
   const auto& con = sys_.constrained();
   keep_.assign(static_cast<size_t>(J_.nonZeros()), 1);
   for (int col = 0; col < J_.outerSize(); ++col)

@@ -8,6 +8,21 @@
 
 namespace coral::lines {
 
+std::vector<int> element_value_slots(const Eigen::SparseMatrix<double>& k, int elements) {
+  std::vector<int> slots(static_cast<size_t>(elements) * 225);
+  for (int e = 0; e < elements; ++e)
+    for (int j = 0; j < 15; ++j) {
+      const int col = 8 * e + j;
+      const int* begin = k.innerIndexPtr() + k.outerIndexPtr()[col];
+      const int* end = k.innerIndexPtr() + k.outerIndexPtr()[col + 1];
+      for (int i = 0; i < 15; ++i) {
+        const int* p = std::lower_bound(begin, end, 8 * e + i);
+        slots[static_cast<size_t>(e) * 225 + static_cast<size_t>(i * 15 + j)] = static_cast<int>(p - k.innerIndexPtr());
+      }
+    }
+  return slots;
+}
+
 StaticSystem::StaticSystem(const LineModel& model, const StaticOptions& options) : m_(model), opt_(options) {
   const int n = m_.unknown_count();
   const int ne = m_.element_count();
@@ -60,17 +75,7 @@ StaticSystem::StaticSystem(const LineModel& model, const StaticOptions& options)
   K_.resize(n, n);
   K_.setFromTriplets(trip.begin(), trip.end());
   K_.makeCompressed();
-  slot_.resize(static_cast<size_t>(ne) * 225);
-  for (int e = 0; e < ne; ++e)
-    for (int j = 0; j < 15; ++j) {
-      const int col = 8 * e + j;
-      const int* begin = K_.innerIndexPtr() + K_.outerIndexPtr()[col];
-      const int* end = K_.innerIndexPtr() + K_.outerIndexPtr()[col + 1];
-      for (int i = 0; i < 15; ++i) {
-        const int* p = std::lower_bound(begin, end, 8 * e + i);
-        slot_[static_cast<size_t>(e) * 225 + static_cast<size_t>(i * 15 + j)] = static_cast<int>(p - K_.innerIndexPtr());
-      }
-    }
+  slot_ = element_value_slots(K_, ne);
   y_ref_.resize(0);
 }
 

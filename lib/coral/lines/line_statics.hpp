@@ -12,6 +12,11 @@
 
 namespace coral::lines {
 
+/// Index into `k.valuePtr()` of every entry (i, j) of every element block (15 x 15 at offset 8e),
+/// element-major: slots[e * 225 + i * 15 + j]. `k` must be compressed and hold the blocks' pattern.
+std::vector<int> element_value_slots(const Eigen::SparseMatrix<double>& k, int elements);
+
+
 struct StaticOptions {
   StretchLaw stretch = StretchLaw::kHookean;
   double tolerance = 1e-9;       ///< scaled max-norm of the residual (forces / force scale)
