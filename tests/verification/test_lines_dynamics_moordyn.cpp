@@ -12,6 +12,8 @@
 // of the fairlead tension over t ∈ [0, 20] s within 15 % (the criterion) and print both.
 #include <gtest/gtest.h>
 
+#include "moordyn_chain.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -44,82 +46,13 @@ std::vector<std::vector<double>> read_table(const std::string& path) {
 }
 
 /// The MoorDyn items of WD*_Chain.txt these runs need (line type row, points, line, options).
-struct ChainCase {
-  double d = 0, mass = 0, ea = 0, cd = 0, ca = 0, cdax = 0, caax = 0, length = 0;
-  int segments = 0;
-  Vec3 fixed = Vec3::Zero(), vessel = Vec3::Zero();
-  std::map<std::string, double> opt;
-};
-
-ChainCase read_chain(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << "cannot open " << path;
-  ChainCase c;
-  std::string section;
-  for (std::string l; std::getline(in, l);) {
-    if (l.find("---") != std::string::npos) {
-      section = l.find("LINE TYPES") != std::string::npos ? "types"
-                : l.find("POINT") != std::string::npos    ? "points"
-                : l.find("LINES") != std::string::npos    ? "lines"
-                : l.find("OPTIONS") != std::string::npos  ? "options"
-                                                          : "";
-      continue;
-    }
-    std::istringstream is(l);
-    std::vector<std::string> w;
-    for (std::string t; is >> t;) w.push_back(t);
-    if (w.empty()) continue;
-    try {
-      if (section == "types" && w.size() >= 10 && w[0] != "TypeName" && w[0][0] != '(') {
-        c.d = std::stod(w[1]), c.mass = std::stod(w[2]), c.ea = std::stod(w[3]);
-        c.cd = std::stod(w[6]), c.ca = std::stod(w[7]), c.cdax = std::stod(w[8]), c.caax = std::stod(w[9]);
-      } else if (section == "points" && w.size() >= 5 && (w[1] == "Fixed" || w[1] == "Vessel")) {
-        (w[1] == "Fixed" ? c.fixed : c.vessel) = Vec3(std::stod(w[2]), std::stod(w[3]), std::stod(w[4]));
-      } else if (section == "lines" && w.size() >= 6 && w[0] != "ID" && w[0][0] != '(') {
-        c.length = std::stod(w[4]), c.segments = std::stoi(w[5]);
-      } else if (section == "options" && w.size() >= 2) {
-        c.opt[w[1]] = std::stod(w[0]);
-      }
-    } catch (...) {
-    }
-  }
-  return c;
-}
-
-LineModel build(const ChainCase& c, int elements) {
-  LineModel m;
-  m.name = "chain";
-  LineType t;
-  t.name = "chain";
-  t.diameter = c.d;
-  t.mass_per_length = c.mass;
-  t.displaced_area = 0.25 * kPi * c.d * c.d;  // MoorDyn: volume-equivalent cylinder
-  t.ea = c.ea;
-  t.cd = c.cd;
-  t.ca = c.ca;
-  t.cd_axial = c.cdax;
-  t.ca_axial = c.caax;
-  m.types = {t};
-  m.segments = {{0, c.length, elements}};
-  m.end_a = {LineEnd::Kind::kPinned, c.fixed, Vec3::UnitZ(), "anchor"};
-  m.end_b = {LineEnd::Kind::kPinned, c.vessel, Vec3::UnitZ(), "fairlead"};
-  m.environment.water_density = c.opt.at("WtrDnsty");
-  m.seabed.enabled = true;
-  m.seabed.depth = c.opt.at("WtrDpth");
-  // kBot [Pa/m] and cBot [Pa s/m] act on the diameter: per metre of line.
-  m.seabed.stiffness = c.opt.at("kBot") * c.d;
-  m.seabed.damping = c.opt.at("cBot") * c.d;
-  m.build();
-  return m;
-}
-
 struct Result {
   double p2p = 0, p2p_ref = 0, moordyn_error = 0, seconds = 0;
 };
 
 Result run_case(const std::string& depth, const std::string& motion, double static_ref_kN, double dt, double t_end) {
-  const ChainCase c = read_chain(kDir + "WD" + depth + "_Chain.txt");
-  const LineModel m = build(c, c.segments);
+  const test::MoorDynChain c = test::read_moordyn_chain(kDir + "WD" + depth + "_Chain.txt");
+  const LineModel m = test::moordyn_chain_model(c, c.segments);
   const EndMotion mo = EndMotion::read(kDir + "QuasiStatic/" + motion + ".txt");
   const auto ref = read_table(kDir + "QuasiStatic/WD" + depth + "_Chain_" + motion + ".txt");
   DynamicOptions opt;
