@@ -28,6 +28,17 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options iostreams filesystem
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # all transforms (Welch spectra, IRFs, QTF synthesis)
 
+# SuiteSparse (Debian's 5.x ships no CMake config): CHOLMOD and UMFPACK for the sparse
+# line and coupled-system factorisations, symbolic analysis reused between steps.
+find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+foreach(ss_lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
+  find_library(SUITESPARSE_${ss_lib}_LIBRARY ${ss_lib} REQUIRED)
+  list(APPEND SUITESPARSE_LIBRARIES ${SUITESPARSE_${ss_lib}_LIBRARY})
+endforeach()
+add_library(SuiteSparse::SuiteSparse INTERFACE IMPORTED)
+target_include_directories(SuiteSparse::SuiteSparse INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(SuiteSparse::SuiteSparse INTERFACE ${SUITESPARSE_LIBRARIES})
+
 # Where the third-party reference data lives (beside the checkout, never copied in).
 set(CORAL_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "shared reference data folder")
 

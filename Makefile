@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEMO_DIR ?= out/demo
 
 # Exactly the Debian packages the build, tests, benchmarks and plots need.
-PACKAGES := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev libfftw3-dev \
+PACKAGES := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev libfftw3-dev libsuitesparse-dev \
   libboost-program-options-dev libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev \
   libgnuplot-iostream-dev gnuplot-nox libgtest-dev libgmock-dev libbenchmark-dev
 

@@ -21,11 +21,17 @@ function(coral_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core io env hydro post lines freq report)
+foreach(module core io env hydro post lines freq report connect sim)
   coral_gtest(unit_${module} LABEL unit DIR ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module} LIBS coral_${module})
 endforeach()
+set(verification_libs coral_freq coral_hydro coral_env coral_io coral_post coral_lines)
+foreach(optional coral_connect coral_sim)
+  if(TARGET ${optional})
+    list(APPEND verification_libs ${optional})
+  endif()
+endforeach()
 coral_gtest(verification_tests LABEL verification DIR ${CMAKE_CURRENT_SOURCE_DIR}/verification
-            LIBS coral_freq coral_hydro coral_env coral_io coral_post coral_lines)
+            LIBS ${verification_libs})
 
 # CLI tests: shell scripts run against the built tools.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
