@@ -11,14 +11,22 @@
 ///
 /// Weibull (2-parameter: x0 = 0; 3-parameter: location x0 fitted):
 ///   F(y) = 1 - exp(-((y - x0)/c)^k)   (Ochi 1998 §8; DNV-RP-C205 §10.5)
-/// fitted by least squares on the Weibull plot  ln(-ln(1 - F_i)) = k ln(y_i - x0) - k ln c  with the
-/// plotting positions F_i = i/(n+1) of the sorted sample (Weibull 1939), over the upper
-/// `tail_fraction` of the peaks; for the 3-parameter fit x0 maximises the plot's R^2 (golden section
-/// in [-max y, min y) of the fitted sample).  Rayleigh peaks of a narrow-band Gaussian record of
-/// standard deviation sigma: k = 2, c = sqrt(2) sigma, x0 = 0.
+/// fitted by least squares with the plotting positions F_i = i/(n+1) of the sorted sample (Weibull
+/// 1939), over the upper `tail_fraction` of the peaks (ranks taken in the whole sample):
+///   2-parameter: on the Weibull plot  ln(-ln(1 - F_i)) = k ln(y_i - x0) - k ln c  (x0 given);
+///   3-parameter: in data units  y_i = x0 + c (-ln(1 - F_i))^{1/k}  (linear in x0, c for a given k;
+///     k searched in [0.3, 20]); fitting in data units weights the upper tail, which sets the MPM,
+///     more than the Weibull plot does (on Rayleigh peaks the Weibull-plot 3-parameter fit was
+///     biased by -1.3 to -2.2 % in the MPM, the data-unit fit by -0.2 to +1.5 %).
+/// Rayleigh peaks of a narrow-band Gaussian record of standard deviation sigma: k = 2,
+/// c = sqrt(2) sigma, x0 = 0.  Fit quality: R^2 of the regression (Weibull plot for 2 parameters,
+/// data units for 3) and the Kolmogorov-Smirnov distance of the fitted CDF from the empirical one.
 /// Gumbel (maximum type):  F(x) = exp(-exp(-(x - mu)/beta)), least squares on the Gumbel plot
 ///   -ln(-ln F_i) = (x_i - mu)/beta, fitted either to block maxima (the record cut into blocks of
-///   equal length T_b) or to the peak excursions.
+///   equal length T_b) or to the peak excursions. On peaks it is an upper-tail model (exponential
+///   tail): use tail_fraction <= 0.2 (on Rayleigh peaks all peaks give +21 %, the top 20 % +6 %).
+///   Block maxima see the real clustering of large peaks: for a narrow-band record (peaks
+///   correlated through the envelope) they give a lower MPM than the independent-peak methods.
 ///
 /// MPM in a duration D ("characteristic largest value", the mode of the largest of N independent
 /// peaks for large N; Ochi 1998 eq. 8.30): the value exceeded by one peak in N = nu_p D, where
@@ -75,14 +83,15 @@ struct DistributionFit {
   double shape = 0.0;     ///< Weibull k [-]
   double scale = 0.0;     ///< Weibull c or Gumbel beta [u]
   double location = 0.0;  ///< Weibull x0 or Gumbel mu [u] (excursion for peaks; raw for blocks)
-  double r2 = 0.0;        ///< coefficient of determination on the probability plot [-]
+  double r2 = 0.0;        ///< coefficient of determination of the least-squares fit [-]
   double ks = 0.0;        ///< Kolmogorov-Smirnov distance between the fitted and empirical CDF [-]
   size_t n = 0;           ///< sample size fitted
   bool ok = false;
 };
 
-/// Least-squares fits on probability plots (see file comment); samples need not be sorted.
-/// fit_weibull: location fixed when fit_location is false (x0 = location).
+/// Least-squares fits (see file comment); samples need not be sorted; fewer than 3 fitted points or
+/// a degenerate sample give ok = false. fit_weibull: location fixed when fit_location is false
+/// (x0 = location). std::invalid_argument when tail_fraction is outside (0, 1].
 DistributionFit fit_weibull(std::span<const double> y, bool fit_location, double location = 0.0,
                             double tail_fraction = 1.0);
 DistributionFit fit_gumbel(std::span<const double> x, double tail_fraction = 1.0);
