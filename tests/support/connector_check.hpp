@@ -3,6 +3,7 @@
 /// small rotation vectors, R ← exp(skew(δθ)) R) and damping (−∂force/∂velocities) against central
 /// finite differences of evaluate(), through the shared checker of jacobian_check.hpp.
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "coral/connect/connector.hpp"
 #include "jacobian_check.hpp"
@@ -54,7 +55,13 @@ inline ConnectorCheck check_connector(const connect::Connector& c, double t, con
       r = -l.force;
     };
     const Eigen::MatrixXd J = vel ? Eigen::MatrixXd(base.damping) : Eigen::MatrixXd(base.stiffness);
-    (vel ? out.damping : out.stiffness) = check_jacobian(residual, Eigen::VectorXd::Zero(12), J, typ, rel_step);
+    // Round-off floor: central differences of loads of size |F| carry absolute noise
+    // n ≈ 10 eps |F|∞ / h. A column is compared against at least n / 1e-7, so the noise alone reads as
+    // ≤ 1e-7 and an error of the size of the column's own entries still shows (e.g. 65 vs 1e5 → 6e-4).
+    const double jmax = std::max(J.cwiseAbs().maxCoeff(), 1e-300);
+    const double noise = 10.0 * 2.2e-16 * base.force.cwiseAbs().maxCoeff() / (rel_step * typ.minCoeff());
+    const double floor = std::max(1e-8, noise / 1e-7 / jmax);
+    (vel ? out.damping : out.stiffness) = check_jacobian(residual, Eigen::VectorXd::Zero(12), J, typ, rel_step, floor);
   }
   return out;
 }
