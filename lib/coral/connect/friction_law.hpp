@@ -5,7 +5,7 @@
 /// smooth:     f = −μ_d N s(v),  s(v) = v / √(v² + ε²)  (ε = width [m/s]: |s| ≥ 0.99 for |v| ≥ 7ε)
 /// stick–slip: stuck:    f = −k_s (x − x_s) − c_s v   (stiff spring to the anchor x_s, "rigid connection")
 ///             slipping: f = −μ_d N σ                  (σ = ±1, the slip direction, fixed within a step)
-/// Switching happens only in commit(): slipping → stuck when v σ ≤ 0 (the relative velocity reached
+/// The first commit anchors the stuck element where it is. Switching happens only in commit(): slipping → stuck when v σ ≤ 0 (the relative velocity reached
 /// zero), anchor x_s = x; stuck → slipping when |k_s (x − x_s)| > μ_s N, σ = sign(x − x_s).
 #include <cmath>
 
@@ -21,7 +21,9 @@ struct FrictionLaw {
   double stick_damping = 0.0;   ///< c_s [N s/m] (stick–slip)
 };
 
+/// Starts stuck; the first commit (the initial state, e.g. the static equilibrium) sets the anchor.
 struct FrictionState {
+  bool initialised = false;
   bool stuck = true;
   double anchor = 0.0;     ///< x_s [m]
   double direction = 0.0;  ///< σ
@@ -55,6 +57,12 @@ inline FrictionForce friction_force(const FrictionLaw& law, const FrictionState&
 /// Regime switching at a converged step; returns true when the regime changed.
 inline bool friction_commit(const FrictionLaw& law, FrictionState& st, double x, double v, double N) {
   if (law.mode != FrictionLaw::Mode::kStickSlip) return false;
+  if (!st.initialised) {
+    st.initialised = true;
+    st.stuck = true;
+    st.anchor = x;
+    return false;
+  }
   if (st.stuck) {
     const double spring = law.stick_stiffness * (x - st.anchor);
     if (std::abs(spring) > law.mu_static * N) {
