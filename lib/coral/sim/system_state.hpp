@@ -9,7 +9,15 @@
 /// inertial axes. Perturbations used by tangents: δq = (δx, δθ) with R ← exp(skew(δθ)) R (small
 /// rotation vector in inertial axes, left perturbation).
 /// Generalised forces per body (6): force [N] and moment about the reference point [N m], inertial axes.
+///
+/// NOTE to the load models (added by the simulator core, compatible): Load gains save_state() /
+/// restore_state() for checkpoints (`coral-sim --restart`). A load with internal history (radiation
+/// convolution buffers, state-space states, event flags) must append everything commit() changed to
+/// `out` as doubles and read it back in the same order; stateless loads keep the empty defaults.
+/// The integrator calls add() with state.time = t_{n+1} and the trial BodyState of every body
+/// (position, rotation, velocity, angular velocity, accelerations and `displacement` all filled).
 #include <span>
+#include <vector>
 #include <string>
 
 #include "coral/core/types.hpp"
@@ -75,6 +83,10 @@ class Load {
   virtual void add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jacobian) const = 0;
   /// Accepts the converged state at the end of a step (history buffers, events). Must not allocate.
   virtual void commit(const SystemState& /*state*/) {}
+  /// Checkpoint of the committed internal state (doubles, appended to `out`).
+  virtual void save_state(std::vector<double>& /*out*/) const {}
+  /// Reads back what save_state wrote, advancing `in` past it.
+  virtual void restore_state(std::span<const double>& /*in*/) {}
 };
 
 }  // namespace coral::sim
