@@ -1,0 +1,204 @@
+#!/usr/bin/env bash
+# coral-report end to end on a small study of three coral-rao variants of the seed spar
+# (base, stiffer heave spring, heavier hull; 80 frequencies, one heading, no tool plots):
+#  - the bundle exists, report.html embeds every figure of summary.json, figures/ has PNG+SVG;
+#  - every number of every HTML table and tables/*.csv equals summary.json;
+#  - a second run re-runs nothing (study.log), a changed variant alone is re-run;
+#  - --list-variants / --variant K / --collect in another folder gives the same tables;
+#  - a variant whose tool does not exist fails, the report says which and exits 2;
+#  - with chromium installed: headless render, every <img> loaded (data-broken-images="0"),
+#    screenshot written. Without chromium this part prints SKIP (install: apt-get install chromium).
+set -u
+bin="${CORAL_BIN:?}"
+src="${CORAL_SOURCE_DIR:?}"
+tool="$bin/coral-report"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_report.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
+[ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
+[ -x "$bin/coral-rao" ] || { echo "FAIL: $bin/coral-rao is not built"; exit 1; }
+
+cat > "$tmp/study.yaml" <<EOF
+coral_study: 1
+name: spar-screening
+title: "Seed spar screening: heave spring and hull mass (coral-rao)"
+description: "Three coral-rao variants of templates/seed_spar.yaml."
+base_case: $src/templates/seed_spar.yaml
+tool: coral-rao
+arguments: [--no-plots]
+set:
+  analysis.frequency.omega: {min: 0.05, max: 1.6, n: 80}
+  analysis.frequency.headings_deg: [0]
+variants:
+  - name: base
+  - name: stiff
+    set: {"bodies[0].linear_stiffness[2][2]": 9.0e6}
+  - name: heavy
+    set: {"bodies[0].mass": "45000 t"}
+quantities:
+  - {name: tn_heave, label: Heave period, unit: s, from: natural_periods.csv, select: {dof: heave}, column: period_s}
+  - {name: tn_pitch, label: Pitch period, unit: s, from: summary.json, path: natural_periods, select: {dof: pitch},
+     column: period_s}
+  - {name: heave_std, label: Heave std 100yr, unit: m, from: response.csv, select: {sea_state: 100yr, dof: heave},
+     column: std}
+  - {name: surge_mpm, label: Surge MPM 1000yr, unit: m, from: response.csv, select: {sea_state: 1000yr, dof: surge},
+     column: mpm_3h, precision: 5}
+  - {name: rao_peak, label: Peak heave RAO, unit: m/m, from: rao.csv,
+     select: {sea_state: none, dof: heave, heading_deg: 0}, column: amplitude, reduce: max}
+tables:
+  - {name: periods, title: Natural periods, quantities: [tn_heave, tn_pitch], reference: base}
+  - {name: response, title: Responses, quantities: [heave_std, surge_mpm, rao_peak], reference: base,
+     difference_decimals: 2}
+figures:
+  - {name: heave_rao, title: Heave RAO at 0 deg, from: rao.csv, x: omega_rad_s, y: amplitude,
+     select: {sea_state: none, dof: heave, heading_deg: 0}, xlabel: "ω [rad/s]", ylabel: "Heave RAO [m/m]"}
+  - {name: periods_bar, type: bar, title: Heave natural period per variant, quantities: [tn_heave],
+     ylabel: "Period [s]"}
+EOF
+
+# --- 1. full run
+"$tool" "$tmp/study.yaml" -o "$tmp/a" -j 2 > "$tmp/run1.log" 2>&1
+rc=$?
+check "first run: exit code $rc (expected 0); log: $(tail -3 "$tmp/run1.log")" test $rc -eq 0
+for f in report.html report.md summary.json study.yaml tables/periods.csv tables/response.csv \
+         figures/heave_rao.png figures/heave_rao.svg figures/periods_bar.png figures/periods_bar.svg; do
+  check "bundle file $f" test -s "$tmp/a/$f"
+done
+for v in base stiff heavy; do
+  for f in case.yaml command.txt variant.json out/summary.json; do check "variant $v: $f" test -s "$tmp/a/variants/$v/$f"; done
+done
+check "stiff case.yaml has the override" grep -q "9000000\|9.0e6\|9e+06" "$tmp/a/variants/stiff/case.yaml"
+check "heavy command has the override" grep -q "bodies\[0\].mass=45000 t" "$tmp/a/variants/heavy/command.txt"
+
+verify() {  # folder -> checks html/csv/summary agreement; prints OK lines or FAIL lines
+python3 - "$1" <<'PY'
+import csv, html.parser, json, sys, os
+d = sys.argv[1]
+s = json.load(open(os.path.join(d, "summary.json")))
+page = open(os.path.join(d, "report.html"), encoding="utf-8").read()
+bad = []
+class P(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__(); self.tables = {}; self.cur = None; self.row = None; self.cell = None; self.imgs = []; self.ext = []
+    def handle_starttag(self, tag, a):
+        a = dict(a)
+        if tag == "table" and "data-table" in a: self.cur = a["data-table"]; self.tables[self.cur] = []
+        elif tag == "tr" and self.cur is not None: self.row = []
+        elif tag == "td" and self.row is not None: self.cell = ""
+        elif tag == "img":
+            self.imgs.append(a.get("data-figure"))
+            if not a.get("src", "").startswith("data:image/png;base64,"): self.ext.append(a.get("src"))
+        elif tag in ("link", "script") and (a.get("href") or a.get("src")): self.ext.append(a.get("href") or a.get("src"))
+    def handle_endtag(self, tag):
+        if tag == "td" and self.cell is not None: self.row.append(self.cell.strip()); self.cell = None
+        elif tag == "tr" and self.row is not None:
+            if self.row: self.tables[self.cur].append(self.row)
+            self.row = None
+        elif tag == "table": self.cur = None
+    def handle_data(self, data):
+        if self.cell is not None: self.cell += data
+p = P(); p.feed(page)
+if p.ext: bad.append("report.html is not self-contained: " + str(p.ext))
+figs = [f["name"] for f in s["figures"]]
+if sorted(figs) != sorted(x for x in p.imgs if x): bad.append("figures %s vs embedded images %s" % (figs, p.imgs))
+for f in s["figures"]:
+    for k in ("png", "svg"):
+        if not os.path.getsize(os.path.join(d, f[k])): bad.append("empty " + f[k])
+n = 0
+for t in s["tables"]:
+    rows = p.tables.get(t["name"])
+    if rows is None or len(rows) != len(t["rows"]): bad.append("table %s: html rows %s" % (t["name"], rows)); continue
+    with open(os.path.join(d, t["csv"]), newline="") as fh: crow = list(csv.reader(fh))[1:]
+    off = 2 if t["reference"] else 1
+    for hr, cr, jr in zip(rows, crow, t["rows"]):
+        if hr[0] != jr["variant"] or cr[0] != jr["variant"]: bad.append("row name %s/%s/%s" % (hr[0], cr[0], jr["variant"]))
+        for k, v in enumerate(jr["values"]):
+            h, c = hr[off + k], cr[off + k]
+            if v is None:
+                if c != "" or h not in ("—", "n/a"): bad.append("%s/%s col %d: html %r csv %r json null" % (t["name"], jr["variant"], k, h, c))
+                continue
+            n += 1
+            if float(h) != v or float(c) != v:
+                bad.append("%s/%s col %d: html %s csv %s json %r" % (t["name"], jr["variant"], k, h, c, v))
+print("compared %d table numbers" % n)
+for b in bad: print("FAIL: " + b)
+sys.exit(1 if bad or n == 0 else 0)
+PY
+}
+verify "$tmp/a" > "$tmp/verify_a.log" 2>&1
+check "html/csv/summary numbers agree: $(cat "$tmp/verify_a.log")" test $? -eq 0
+grep -q "^compared 30 table numbers" "$tmp/verify_a.log" || { echo "FAIL: expected 30 table numbers: $(cat "$tmp/verify_a.log")"; fail=1; }
+check "complete report" grep -q '"complete": true' "$tmp/a/summary.json"
+check "stiffer heave spring gives a shorter heave period" python3 -c "
+import json,sys; s=json.load(open('$tmp/a/summary.json')); q={v['name']:v['quantities'] for v in s['variants']}
+sys.exit(0 if q['stiff']['tn_heave'] < q['base']['tn_heave'] < q['heavy']['tn_heave'] else 1)"
+
+# --- 2. second run re-runs nothing
+"$tool" "$tmp/study.yaml" -o "$tmp/a" -j 2 > "$tmp/run2.log" 2>&1
+rc=$?
+check "second run: exit code $rc" test $rc -eq 0
+check "second run: 0 to run, 3 unchanged" grep -q "0 to run, 3 unchanged" "$tmp/a/study.log"
+runs=$(grep -c ": running " "$tmp/a/study.log")
+check "second run started no tool ($runs runs logged, expected 3)" test "$runs" -eq 3
+# a changed variant (and only it) runs again
+sed -i 's/"45000 t"/"46000 t"/' "$tmp/study.yaml"
+"$tool" "$tmp/study.yaml" -o "$tmp/a" -j 2 > "$tmp/run3.log" 2>&1
+check "changed study: exactly heavy re-run" grep -q "1 to run, 2 unchanged" "$tmp/a/study.log"
+check "changed study: heavy ran again" test "$(grep -c "variant heavy: running" "$tmp/a/study.log")" -eq 2
+sed -i 's/"46000 t"/"45000 t"/' "$tmp/study.yaml"
+"$tool" "$tmp/study.yaml" -o "$tmp/a" -j 2 > "$tmp/run4.log" 2>&1
+
+# --- 3. cluster path: list, one variant per task, collect
+"$tool" "$tmp/study.yaml" -o "$tmp/b" --list-variants > "$tmp/list.txt" 2>&1
+check "--list-variants: 3 lines" test "$(wc -l < "$tmp/list.txt")" -eq 3
+check "--list-variants: second is stiff, missing" grep -qP '^2\tstiff\tcoral-rao\tmissing$' "$tmp/list.txt"
+for k in 1 2 3; do
+  "$tool" "$tmp/study.yaml" -o "$tmp/b" --variant $k -q > "$tmp/v$k.log" 2>&1 || { echo "FAIL: --variant $k: $(cat "$tmp/v$k.log")"; fail=1; }
+done
+"$tool" "$tmp/study.yaml" -o "$tmp/b" --collect > "$tmp/collect.log" 2>&1
+check "--collect: exit 0" test $? -eq 0
+check "--list-variants after the runs: all done" test "$("$tool" "$tmp/study.yaml" -o "$tmp/b" --list-variants | grep -c 'done$')" -eq 3
+check "cluster path gives the same tables" python3 -c "
+import json,sys; a=json.load(open('$tmp/a/summary.json')); b=json.load(open('$tmp/b/summary.json'))
+sys.exit(0 if a['tables']==b['tables'] and len(a['figures'])==len(b['figures']) else 1)"
+verify "$tmp/b" > "$tmp/verify_b.log" 2>&1
+check "cluster bundle numbers agree: $(cat "$tmp/verify_b.log")" test $? -eq 0
+
+# --- 4. a variant whose tool is not there: reported, exit 2, the rest stays done
+sed -i 's/^  - name: heavy$/  - name: future\n    tool: coral-notyet\n  - name: heavy/' "$tmp/study.yaml"
+"$tool" "$tmp/study.yaml" -o "$tmp/a" > "$tmp/run5.log" 2>&1
+rc=$?
+check "missing tool: exit code $rc (expected 2)" test $rc -eq 2
+check "missing tool: only 'future' ran" grep -q "1 to run, 3 unchanged" "$tmp/a/study.log"
+check "missing tool: report says incomplete" grep -q "Incomplete report" "$tmp/a/report.html"
+check "missing tool: report names the variant and the tool" grep -q "variant future is failed: coral-notyet not found" "$tmp/a/report.md"
+check "missing tool: summary.json lists it" python3 -c "
+import json,sys; s=json.load(open('$tmp/a/summary.json')); sys.exit(0 if s['missing_variants']==['future'] and not s['complete'] else 1)"
+
+# --- 5. bad study key: exit 1 with file:line:key
+printf 'name: x\nbase_case: a.yaml\ntool: coral-rao\nvariants:\n  - name: a\n    sett: {}\n' > "$tmp/bad.yaml"
+"$tool" "$tmp/bad.yaml" -o "$tmp/c" > "$tmp/bad.log" 2>&1
+rc=$?
+check "bad key: exit code $rc (expected 1)" test $rc -eq 1
+check "bad key: message names file:line and key" grep -q "bad.yaml:6.*sett" "$tmp/bad.log"
+
+# --- 6. headless rendering (needs chromium)
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  echo "SKIP: chromium not installed: headless render check not run (apt-get install chromium)"
+else
+  flags=(--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run --hide-scrollbars
+         --virtual-time-budget=3000 --user-data-dir="$tmp/chrome")
+  timeout 20 "$browser" "${flags[@]}" --dump-dom "file://$tmp/b/report.html" > "$tmp/dom.html" 2> "$tmp/chrome.log"
+  check "chromium dump-dom ran" test -s "$tmp/dom.html"
+  check "chromium: 2 images, none broken ($(grep -o 'data-images="[0-9]*"\|data-broken-images="[0-9]*"' "$tmp/dom.html" | tr '\n' ' '))" \
+    grep -q 'data-images="2" data-broken-images="0"' "$tmp/dom.html"
+  timeout 20 "$browser" "${flags[@]}" --window-size=1200,2400 --screenshot="$tmp/shot.png" "file://$tmp/b/report.html" \
+    >> "$tmp/chrome.log" 2>&1
+  check "chromium screenshot written" test -s "$tmp/shot.png"
+  [ -n "${CORAL_KEEP_SCREENSHOT:-}" ] && cp "$tmp/shot.png" "$CORAL_KEEP_SCREENSHOT"
+fi
+
+if [ $fail -eq 0 ]; then echo "coral_report: all checks passed"; fi
+exit $fail
