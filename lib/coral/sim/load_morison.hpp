@@ -1,0 +1,92 @@
+#pragma once
+/// Morison loads on the slender members of one body in the time domain (THEORY-NOTES §3,
+/// dissertation eq. 2.103–2.110), with the members' strips and end points of hydro::MorisonBody
+/// (same discretisation and coefficients as coral-rao), moved with the body at every call:
+///   strip centre p = x + R r_b, axis t = R t_b, ṗ = ẋ + ω × r, p̈ = ẍ + ω̇ × r + ω × (ω × r),
+/// per unit length (normal projection P = I − t tᵀ, relative velocity u_r = u − ṗ):
+///   f = ρ C_m A P a − ρ C_a A P p̈ + ρ C_a,ax A t tᵀ (a − p̈)                (`loads: full` only)
+///     + |P u_r| Σ_k c_k e_k e_kᵀ u_r + c_ax |t·u_r| (t·u_r) t                  (drag, c = ½ ρ C_d D)
+/// End points (end plates, end faces): added mass m_p t tᵀ (a − p̈) (full), axial drag
+/// c_p |t·u_r| (t·u_r) t, and the dynamic pressure −p A_e n on the submerged end faces of
+/// buoyant full members (Froude–Krylov of the ends).
+/// Fluid kinematics u, a, p: linear (Airy) waves of the case's components summed directly at the
+/// instantaneous point (finite depth), optional Wheeler stretching (z_s = (z − η) h/(h + η),
+/// dry above η; without stretching dry above z = 0), plus the current profile (horizontal,
+/// constant in time); waves and current ramped by load_ramp(t, T_r).
+/// Exact buoyancy option (member-built hulls, Mathieu instability): every strip of a buoyant
+/// member carries ρ g A_d ℓ_w ẑ at the centroid of its part below z = 0 (ℓ_w its wetted length,
+/// the strip cut linearly), plus the waterplane-inertia moment ρ g I_wp (t × ẑ)/(t·ẑ) of the
+/// circular strip that crosses z = 0; then the members' linear hydrostatics must not be in
+/// HydrostaticLoad (builder option member_buoyancy = exact).
+/// Tangents: mass and damping (drag, centripetal term of p̈) analytic; stiffness by central
+/// differences of the body force in δq (add_fd_stiffness: 12 extra evaluations when requested).
+/// Not thread-safe: one scratch buffer of wave phasors (sized at construction).
+#include <string>
+#include <vector>
+
+#include "coral/core/types.hpp"
+#include "coral/env/wave_realisation.hpp"
+#include "coral/hydro/morison_member.hpp"
+#include "coral/sim/system_state.hpp"
+
+namespace coral::sim {
+
+/// Current: horizontal speed profile over depth below MWL, one heading.
+struct CurrentProfile {
+  double heading = 0.0;               ///< [rad] direction the current flows to
+  std::vector<double> depth, speed;   ///< [m] ascending depth below MWL, [m/s]
+  bool defined() const { return !depth.empty(); }
+  double speed_at(double d) const;    ///< linear between points, end values held
+};
+
+struct MorisonOptions {
+  double ramp = 0.0;                  ///< [s]
+  bool wheeler = false;
+  bool exact_buoyancy = false;
+  bool drag = true;                   ///< false: drag terms off (linear checks)
+  double depth = 1000.0;              ///< [m] water depth
+  double rho = 1025.0, g = 9.80665;
+};
+
+class MorisonLoad final : public Load {
+ public:
+  /// `members`: the body's members discretised at the rest position x0 / rotation r0.
+  MorisonLoad(std::string name, int body, const hydro::MorisonBody& members, const Vec3& x0, const Mat3& r0,
+              const env::WaveComponents& waves, CurrentProfile current, const MorisonOptions& options);
+  const std::string& name() const override { return name_; }
+  void add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jacobian) const override;
+  /// Generalised force of the members at body state s and time t; mass/damping tangents if given.
+  Vec6 body_force(const BodyState& s, double t, Mat6* mass, Mat6* damping) const;
+  size_t strips() const { return strips_.size(); }
+
+  /// Water kinematics at p (inertial) and time t, ramp included: velocity, acceleration [m/s, m/s²],
+  /// dynamic pressure [Pa]; false when dry.
+  bool kinematics(const Vec3& p, double t, Vec3& u, Vec3& a, double& pressure) const;
+
+ private:
+  struct Strip {
+    Vec3 r, t, e1, e2;                ///< body frame
+    double dl, am_n, am_t, in_n, cd1, cd2, cdt, area_b, iwp;
+    bool full, buoyant;
+  };
+  struct Point {
+    Vec3 r, t, normal;                ///< body frame
+    double am, cd, pa;
+    bool full;
+  };
+  void phasors(double t) const;
+  std::string name_;
+  int body_;
+  std::vector<Strip> strips_;
+  std::vector<Point> points_;
+  CurrentProfile current_;
+  MorisonOptions opt_;
+  double size_ = 1.0;                 ///< [m] body size for the finite-difference step
+  // waves
+  std::vector<double> k_, cb_, sb_, om_;
+  std::vector<Complex> amp_;
+  mutable std::vector<Complex> ph_;   ///< A_n r(t) e^{iω_n t} (scratch)
+  mutable double ph_time_ = -1e300;
+};
+
+}  // namespace coral::sim
