@@ -174,8 +174,8 @@ Case parse_case(const CaseNode& root) {
   }
   c.line_types = parse_line_types(root["line_types"], c.environment);
   c.lines = parse_lines(root["lines"], c.line_types, c.environment, c.bodies);
-  for (const char* s : {"connectors", "events"})
-    if (root[s].defined()) c.unparsed_sections.push_back(s);
+  c.connectors = parse_connectors(root["connectors"], c.bodies, c.lines);  // case_connectors.cpp
+  c.events = parse_events(root["events"], c.lines);
   return c;
 }
 

@@ -12,6 +12,7 @@
 #include "coral/core/error.hpp"
 #include "coral/core/types.hpp"
 #include "coral/io/case_lines.hpp"
+#include "coral/io/case_connectors.hpp"
 
 namespace coral::io {
 
@@ -173,6 +174,8 @@ struct Case {
   std::vector<OutputPointSpec> points;
   std::vector<LineTypeSpec> line_types;
   std::vector<LineSpec> lines;
+  std::vector<ConnectorSpec> connectors;  ///< `connectors:` (case_connectors.hpp)
+  std::vector<EventSpec> events;          ///< `events:` (case_connectors.hpp)
   std::vector<std::string> unparsed_sections;  ///< present sections this version does not read (lines, ...)
 
   /// Index of a body by name, or -1.
