@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# coral-report end to end on a small study of three coral-rao variants of the seed spar
-# (base, stiffer heave spring, heavier hull; 80 frequencies, one heading, no tool plots):
+# coral-report end to end on templates/studies/spar_screening.yaml: three coral-rao variants of the
+# seed spar (base, stiffer heave spring, heavier hull; 80 frequencies, one heading, no tool plots):
 #  - the bundle exists, report.html embeds every figure of summary.json, figures/ has PNG+SVG;
 #  - every number of every HTML table and tables/*.csv equals summary.json;
 #  - a second run re-runs nothing (study.log), a changed variant alone is re-run;
-#  - --list-variants / --variant K / --collect in another folder gives the same tables;
+#  - --list-variants / --variant K / --collect in another folder gives the same tables, and so does
+#    templates/slurm_study_array.sh run against a stand-in sbatch;
 #  - a variant whose tool does not exist fails, the report says which and exits 2;
 #  - with chromium installed: headless render, every <img> loaded (data-broken-images="0"),
 #    screenshot written. Without chromium this part prints SKIP (install: apt-get install chromium).
@@ -19,43 +20,10 @@ check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; 
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
 [ -x "$bin/coral-rao" ] || { echo "FAIL: $bin/coral-rao is not built"; exit 1; }
 
-cat > "$tmp/study.yaml" <<EOF
-coral_study: 1
-name: spar-screening
-title: "Seed spar screening: heave spring and hull mass (coral-rao)"
-description: "Three coral-rao variants of templates/seed_spar.yaml."
-base_case: $src/templates/seed_spar.yaml
-tool: coral-rao
-arguments: [--no-plots]
-set:
-  analysis.frequency.omega: {min: 0.05, max: 1.6, n: 80}
-  analysis.frequency.headings_deg: [0]
-variants:
-  - name: base
-  - name: stiff
-    set: {"bodies[0].linear_stiffness[2][2]": 9.0e6}
-  - name: heavy
-    set: {"bodies[0].mass": "45000 t"}
-quantities:
-  - {name: tn_heave, label: Heave period, unit: s, from: natural_periods.csv, select: {dof: heave}, column: period_s}
-  - {name: tn_pitch, label: Pitch period, unit: s, from: summary.json, path: natural_periods, select: {dof: pitch},
-     column: period_s}
-  - {name: heave_std, label: Heave std 100yr, unit: m, from: response.csv, select: {sea_state: 100yr, dof: heave},
-     column: std}
-  - {name: surge_mpm, label: Surge MPM 1000yr, unit: m, from: response.csv, select: {sea_state: 1000yr, dof: surge},
-     column: mpm_3h, precision: 5}
-  - {name: rao_peak, label: Peak heave RAO, unit: m/m, from: rao.csv,
-     select: {sea_state: none, dof: heave, heading_deg: 0}, column: amplitude, reduce: max}
-tables:
-  - {name: periods, title: Natural periods, quantities: [tn_heave, tn_pitch], reference: base}
-  - {name: response, title: Responses, quantities: [heave_std, surge_mpm, rao_peak], reference: base,
-     difference_decimals: 2}
-figures:
-  - {name: heave_rao, title: Heave RAO at 0 deg, from: rao.csv, x: omega_rad_s, y: amplitude,
-     select: {sea_state: none, dof: heave, heading_deg: 0}, xlabel: "ω [rad/s]", ylabel: "Heave RAO [m/m]"}
-  - {name: periods_bar, type: bar, title: Heave natural period per variant, quantities: [tn_heave],
-     ylabel: "Period [s]"}
-EOF
+# the shipped study template, with its base case made absolute (the study is copied to $tmp)
+sed "s#^base_case: ../seed_spar.yaml#base_case: $src/templates/seed_spar.yaml#" \
+  "$src/templates/studies/spar_screening.yaml" > "$tmp/study.yaml"
+grep -q "^base_case: $src/templates/seed_spar.yaml" "$tmp/study.yaml" || { echo "FAIL: base_case not found in the template"; exit 1; }
 
 # --- 1. full run
 "$tool" "$tmp/study.yaml" -o "$tmp/a" -j 2 > "$tmp/run1.log" 2>&1
@@ -164,6 +132,33 @@ import json,sys; a=json.load(open('$tmp/a/summary.json')); b=json.load(open('$tm
 sys.exit(0 if a['tables']==b['tables'] and len(a['figures'])==len(b['figures']) else 1)"
 verify "$tmp/b" > "$tmp/verify_b.log" 2>&1
 check "cluster bundle numbers agree: $(cat "$tmp/verify_b.log")" test $? -eq 0
+
+# --- 3b. templates/slurm_study_array.sh against a stand-in sbatch that runs the jobs in place
+mkdir -p "$tmp/fakebin"
+cat > "$tmp/fakebin/sbatch" <<'SB'
+#!/usr/bin/env bash
+# stand-in for sbatch: records the call, runs an --array job task by task, then prints a job id
+echo "sbatch $*" >> "$FAKE_SBATCH_LOG"
+array=""; args=("$@"); i=0
+for a in "$@"; do case $a in --array=*) array=${a#--array=};; esac; done
+while [ $i -lt ${#args[@]} ] && [[ "${args[$i]}" == --* ]]; do i=$((i + 1)); done
+if [ -n "$array" ]; then
+  for k in $(seq "${array%-*}" "${array#*-}"); do SLURM_ARRAY_TASK_ID=$k "${args[@]:$i}" > /dev/null 2>&1; done
+  echo 101
+else
+  "${args[@]:$i}" > /dev/null 2>&1; echo 102
+fi
+SB
+chmod +x "$tmp/fakebin/sbatch"
+FAKE_SBATCH_LOG="$tmp/sbatch.log" CORAL_BIN="$bin" PATH="$tmp/fakebin:$PATH" \
+  bash "$src/templates/slurm_study_array.sh" "$tmp/study.yaml" "$tmp/s" --partition=test > "$tmp/slurm.out" 2>&1
+check "slurm script: exit 0 ($(cat "$tmp/slurm.out"))" test $? -eq 0
+check "slurm script: array of 3 tasks" grep -q -- "--array=1-3" "$tmp/sbatch.log"
+check "slurm script: collect after the array" grep -q -- "--dependency=afterany:101" "$tmp/sbatch.log"
+check "slurm script: extra sbatch options passed" test "$(grep -c -- "--partition=test" "$tmp/sbatch.log")" -eq 2
+check "slurm path gives the same tables" python3 -c "
+import json,sys; a=json.load(open('$tmp/a/summary.json')); b=json.load(open('$tmp/s/summary.json'))
+sys.exit(0 if a['tables']==b['tables'] and b['complete'] else 1)"
 
 # --- 4. a variant whose tool is not there: reported, exit 2, the rest stays done
 sed -i 's/^  - name: heavy$/  - name: future\n    tool: coral-notyet\n  - name: heavy/' "$tmp/study.yaml"

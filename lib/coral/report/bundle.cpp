@@ -99,7 +99,8 @@ std::vector<TableResult> compute_tables(const Study& study, const std::vector<Va
             cell.value = round_significant(v.value, q.precision);
           } else {
             cell.text = "—";
-            problems.push_back("table " + t.name + ", " + row.variant + ", " + q.name + ": " + v.error);
+            if (r.status == VariantRecord::Status::kDone)  // not-done variants are reported once, not per cell
+              problems.push_back("table " + t.name + ", " + row.variant + ", " + q.name + ": " + v.error);
           }
         } else if (v.ok && ref && ref->values[qi].ok) {
           const double base = ref->values[qi].value;

@@ -120,10 +120,12 @@ TEST(Bundle, TablesWithTemplatedReferenceAndSummaryEqualsPrintedNumbers) {
   EXPECT_EQ(t.rows[2].cells[1].text, "+50.0");  // (1.5 - 1.0) / 1.0
   EXPECT_EQ(t.rows[0].cells[1].text, "+0.0");
   EXPECT_EQ(t.rows[3].cells[0].text, "—");       // failed variant
-  EXPECT_FALSE(problems.empty());
+  EXPECT_TRUE(problems.empty()) << problems.front();  // the failed variant is reported once, by write_bundle
 
   const BundleSummary bs = write_bundle(s, recs, d, "coral-report s.yaml", false);
   EXPECT_FALSE(bs.complete);
+  ASSERT_EQ(bs.problems.size(), 1u);
+  EXPECT_EQ(bs.problems[0], "variant non-b is failed: exit code 2");
   for (const char* f : {"report.html", "report.md", "summary.json", "tables/stats.csv"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
   const auto j = coral::io::read_json_file((d / "summary.json").string());

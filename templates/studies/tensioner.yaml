@@ -1,0 +1,141 @@
+# CORAL study: linear vs nonlinear hydro-pneumatic tensioner on the seed truss spar
+# (Yang 2009, chapter 4: tables 4.4 and 4.5, figs. 4.9-4.20). Run with
+#   coral-report templates/studies/tensioner.yaml -o tensioner_study
+# (templates/studies/tensioner_demo.yaml is the same study at a reduced duration, for `make demo`).
+#
+# Variants (2 + 6 = 8), all on one base case so that compared variants share their wave and
+# wind seeds (analysis.time.seed below, the same for every storm variant):
+#   decay-linear, decay-nonlinear        coral-decay free-decay tests (table 4.4, fig. 4.9)
+#   storm-<model>-<hurricane>            coral-sim 3-hour storms, model linear|nonlinear,
+#                                        hurricane 10yr|100yr|1000yr (table 4.5)
+# Compared: natural periods and damping ratios; statistics of surge, heave, pitch, stroke and
+# riser top tension; percentage differences nonlinear vs linear per hurricane; stroke histories
+# against the stroke limits; heave spectra.
+#
+# What the base case and the tools must provide (see doc/drafts/coral-report.md, "Studies that
+# wait for other tools"):
+#   base case templates/seed_spar_coupled.yaml: the spar of seed_spar.yaml with the 9 lines of
+#     table 4.2 and the 8 TTRs of table 4.3 as FE lines, connectors[0..7] = tensioners
+#     ttr1_tensioner .. ttr8_tensioner (CASE-FORMAT.md `type: tensioner`, keys `model`, `linear`),
+#     sea states 10yr/100yr/1000yr (table 4.5), analysis.time (dt, ramp, wave_grid).
+#   coral-sim  writes statistics.csv (channel,unit,mean,std,min,max,mpm_3h; post/channel_table.hpp)
+#     with channels spar.surge, spar.heave [m], spar.pitch [rad], ttr1_tensioner.stroke [m],
+#     ttr1_tensioner.riser_tension [N]; timeseries.csv with time_s and the same channel columns;
+#     spectra.csv with omega_rad_s and one column per channel [unit^2 s/rad]; summary.json.
+#   coral-decay writes natural_periods.csv (body,dof,period_s,damping_ratio,...) and summary.json.
+# Data choices: doc/case-studies.md C4-4 (water plane), C4-5 (z0 = 25 ft, n = 1.1 reproduce the
+# 757.75 kN/m linear stiffness), C4-6 (heave added mass), C4-7 (surge period).
+coral_study: 1
+name: tensioner
+title: "Seed spar: linear vs nonlinear hydro-pneumatic tensioner (Yang 2009, ch. 4)"
+description: >-
+  Eight TTRs on hydro-pneumatic tensioners: the nonlinear gas-law model (z0 = 25 ft, n = 1.1,
+  friction, stroke limits ±12.5 ft) against the linear spring of the same small-stroke stiffness
+  (757.75 kN/m with a 518.1 kN·s/m dashpot). Free decay in calm water and three hurricanes of
+  3 hours with the same wave and wind seeds. Open data gaps: doc/case-studies.md C4-7, C4-11.
+base_case: ../seed_spar_coupled.yaml
+tool: coral-sim
+arguments: [--no-plots]
+set:                                   # for every variant
+  analysis.time.duration: 10800        # [s] 3-hour storms
+  analysis.time.ramp: 200              # [s] excluded from the statistics
+  analysis.time.seed: 1                # shared by all storms: compared variants see the same sea
+
+variants:
+  - name: decay-{model}
+    tool: coral-decay
+    set:
+      analysis.decay.tests:
+        - {body: spar, dof: surge, displacement: 10.0, duration: 3000, dt: 0.5}
+        - {body: spar, dof: heave, displacement: 3.0, duration: 400, dt: 0.1}
+        - {body: spar, dof: pitch, displacement: 0.05, duration: 600, dt: 0.1}
+    matrix:
+      model: &models
+        linear:
+          set:
+            "connectors[0].model": linear
+            "connectors[1].model": linear
+            "connectors[2].model": linear
+            "connectors[3].model": linear
+            "connectors[4].model": linear
+            "connectors[5].model": linear
+            "connectors[6].model": linear
+            "connectors[7].model": linear
+        nonlinear:
+          set:
+            "connectors[0].model": nonlinear
+            "connectors[1].model": nonlinear
+            "connectors[2].model": nonlinear
+            "connectors[3].model": nonlinear
+            "connectors[4].model": nonlinear
+            "connectors[5].model": nonlinear
+            "connectors[6].model": nonlinear
+            "connectors[7].model": nonlinear
+  - name: storm-{model}-{hurricane}
+    set:
+      analysis.time.sea_state: "{hurricane}"
+    matrix:
+      model: *models
+      hurricane: [10yr, 100yr, 1000yr]
+
+quantities:
+  # --- free decay (table 4.4)
+  - {name: tn_surge, label: Surge period, unit: s, from: natural_periods.csv, select: {dof: surge}, column: period_s,
+     variants: "decay-*"}
+  - {name: tn_heave, label: Heave period, unit: s, from: natural_periods.csv, select: {dof: heave}, column: period_s,
+     variants: "decay-*"}
+  - {name: tn_pitch, label: Pitch period, unit: s, from: natural_periods.csv, select: {dof: pitch}, column: period_s,
+     variants: "decay-*"}
+  - {name: zeta_heave, label: Heave damping, unit: "% critical", from: natural_periods.csv, select: {dof: heave},
+     column: damping_ratio, scale: 100, precision: 3, variants: "decay-*"}
+  - {name: zeta_pitch, label: Pitch damping, unit: "% critical", from: natural_periods.csv, select: {dof: pitch},
+     column: damping_ratio, scale: 100, precision: 3, variants: "decay-*"}
+  # --- storms (table 4.5 and figs. 4.10-4.20)
+  - {name: surge_max, label: Surge max, unit: m, from: statistics.csv, select: {channel: spar.surge}, column: max,
+     variants: "storm-*"}
+  - {name: heave_std, label: Heave std, unit: m, from: statistics.csv, select: {channel: spar.heave}, column: std,
+     variants: "storm-*"}
+  - {name: heave_max, label: Heave max, unit: m, from: statistics.csv, select: {channel: spar.heave}, column: max,
+     variants: "storm-*"}
+  - {name: pitch_max, label: Pitch max, unit: deg, from: statistics.csv, select: {channel: spar.pitch}, column: max,
+     scale: 57.29577951, variants: "storm-*"}
+  - {name: stroke_std, label: Stroke std, unit: m, from: statistics.csv, select: {channel: ttr1_tensioner.stroke},
+     column: std, variants: "storm-*"}
+  - {name: stroke_max, label: Stroke max, unit: m, from: statistics.csv, select: {channel: ttr1_tensioner.stroke},
+     column: max, variants: "storm-*"}
+  - {name: stroke_min, label: Stroke min, unit: m, from: statistics.csv, select: {channel: ttr1_tensioner.stroke},
+     column: min, variants: "storm-*"}
+  - {name: riser_tension_max, label: Riser top tension max, unit: kN, from: statistics.csv,
+     select: {channel: ttr1_tensioner.riser_tension}, column: max, scale: 0.001, precision: 5, variants: "storm-*"}
+
+tables:
+  - name: decay
+    title: "Natural periods and damping, nonlinear vs linear tensioner (table 4.4)"
+    quantities: [tn_surge, tn_heave, tn_pitch, zeta_heave, zeta_pitch]
+    variants: "decay-*"
+    reference: decay-linear
+  - name: storms
+    title: "Storm statistics, nonlinear vs linear tensioner per hurricane (table 4.5)"
+    quantities: [surge_max, heave_std, heave_max, pitch_max, stroke_std, stroke_max, stroke_min, riser_tension_max]
+    variants: "storm-*"
+    reference: "storm-linear-{hurricane}"
+
+figures:
+  - {name: decay_periods, type: bar, title: "Free-decay natural periods", quantities: [tn_heave, tn_pitch],
+     variants: "decay-*", ylabel: "Period [s]"}
+  - {name: decay_damping, type: bar, title: "Free-decay damping ratios", quantities: [zeta_heave, zeta_pitch],
+     variants: "decay-*", ylabel: "Damping [% critical]"}
+  - {name: heave_std_bar, type: bar, title: "Heave standard deviation per storm", quantities: [heave_std],
+     variants: "storm-*", ylabel: "Heave std [m]"}
+  - {name: stroke_bar, type: bar, title: "Stroke extremes per storm", quantities: [stroke_max, stroke_min],
+     variants: "storm-*", ylabel: "Stroke [m]", y_range: [-4.5, 4.5]}
+  - {name: stroke_1000yr, title: "Stroke history, 1000-year hurricane", from: timeseries.csv, x: time_s,
+     y: ttr1_tensioner.stroke, variants: "storm-*-1000yr", xlabel: "Time [s]", ylabel: "Stroke [m]",
+     markers: [{y: 3.81, label: "up-stroke limit 12.5 ft"}, {y: -3.81, label: "down-stroke limit 12.5 ft"}]}
+  - {name: heave_spectrum_100yr, title: "Heave spectrum, 100-year hurricane", from: spectra.csv, x: omega_rad_s,
+     y: spar.heave, variants: "storm-*-100yr", xlabel: "ω [rad/s]", ylabel: "S heave [m²·s/rad]", x_range: [0, 1.5]}
+  - {name: heave_spectrum_1000yr, title: "Heave spectrum, 1000-year hurricane", from: spectra.csv, x: omega_rad_s,
+     y: spar.heave, variants: "storm-*-1000yr", xlabel: "ω [rad/s]", ylabel: "S heave [m²·s/rad]", x_range: [0, 1.5]}
+  - {name: stroke_spectrum_1000yr, title: "Stroke spectrum, 1000-year hurricane", from: spectra.csv, x: omega_rad_s,
+     y: ttr1_tensioner.stroke, variants: "storm-*-1000yr", xlabel: "ω [rad/s]", ylabel: "S stroke [m²·s/rad]",
+     x_range: [0, 1.5]}
