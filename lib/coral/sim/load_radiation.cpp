@@ -1,5 +1,6 @@
 #include "coral/sim/load_radiation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +32,13 @@ void add_added_mass(const SystemState& state, const std::vector<int>& dofs, cons
       if (jac) jac->mass(dofs[static_cast<size_t>(i)], d) += a;
     }
   }
+}
+void put(std::vector<double>& out, const VecX& v) { out.insert(out.end(), v.data(), v.data() + v.size()); }
+void put(std::vector<double>& out, const MatX& m) { out.insert(out.end(), m.data(), m.data() + m.size()); }
+void take(std::span<const double>& in, double* dst, size_t n, const std::string& who) {
+  if (in.size() < n) throw ConfigError("checkpoint: truncated state of load '" + who + "'");
+  std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(n), dst);
+  in = in.subspan(n);
 }
 }  // namespace
 
@@ -150,6 +158,29 @@ void RadiationLoad::commit(const SystemState& state) {
   }
 }
 
+void RadiationLoad::save_state(std::vector<double>& out) const {
+  out.push_back(static_cast<double>(head_));
+  out.push_back(static_cast<double>(count_));
+  out.push_back(t_commit_);
+  out.push_back(committed_ ? 1.0 : 0.0);
+  put(out, history_);
+  put(out, next_history_);
+  put(out, last_memory_);
+}
+
+void RadiationLoad::restore_state(std::span<const double>& in) {
+  double h[4];
+  take(in, h, 4, name_);
+  head_ = static_cast<size_t>(h[0]);
+  count_ = static_cast<size_t>(h[1]);
+  t_commit_ = h[2];
+  committed_ = h[3] != 0.0;
+  if (head_ >= capacity_ || count_ > capacity_) throw ConfigError("checkpoint: bad ring buffer of load '" + name_ + "'");
+  take(in, history_.data(), static_cast<size_t>(history_.size()), name_);
+  take(in, next_history_.data(), static_cast<size_t>(next_history_.size()), name_);
+  take(in, last_memory_.data(), static_cast<size_t>(last_memory_.size()), name_);
+}
+
 RadiationStateSpaceLoad::RadiationStateSpaceLoad(std::string name, std::vector<int> dofs, MatX a_inf,
                                                  const hydro::StateSpaceModel& m, double dt, bool added_mass)
     : name_(std::move(name)), dofs_(std::move(dofs)), a_inf_(std::move(a_inf)), added_mass_(added_mass), dt_(dt) {
@@ -209,6 +240,23 @@ void RadiationStateSpaceLoad::commit(const SystemState& state) {
   mu_c_.noalias() = c_ * z_;
   mu_next_base_.noalias() = cp_ * z_;
   mu_next_base_.noalias() += cq_ * v_c_;
+}
+
+void RadiationStateSpaceLoad::save_state(std::vector<double>& out) const {
+  out.push_back(t_commit_);
+  out.push_back(committed_ ? 1.0 : 0.0);
+  put(out, z_);
+  put(out, v_c_);
+  put(out, mu_c_);
+  put(out, mu_next_base_);
+}
+
+void RadiationStateSpaceLoad::restore_state(std::span<const double>& in) {
+  double h[2];
+  take(in, h, 2, name_);
+  t_commit_ = h[0];
+  committed_ = h[1] != 0.0;
+  for (VecX* v : {&z_, &v_c_, &mu_c_, &mu_next_base_}) take(in, v->data(), static_cast<size_t>(v->size()), name_);
 }
 
 }  // namespace coral::sim

@@ -18,6 +18,7 @@
 ///   z_{n+1} = P z_n + Q (v_n + v_{n+1}),  P = (I − Δt/2 A)⁻¹ (I + Δt/2 A),  Q = (I − Δt/2 A)⁻¹ Δt/2 B,
 /// so μ_{n+1} = C P z_n + C Q v_n + C Q v (damping tangent C Q). A trial at t_c + h with h ≠ Δt
 /// is interpolated linearly in h between μ(t_c) and the full step (documented approximation).
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ class RadiationLoad final : public Load {
   const std::string& name() const override { return name_; }
   void add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jacobian) const override;
   void commit(const SystemState& state) override;
+  void save_state(std::vector<double>& out) const override;
+  void restore_state(std::span<const double>& in) override;
   const RadiationKernels& kernels() const { return kernels_; }
   /// μ(t) at the last committed state [N, N m] (local DOFs), for diagnostics.
   const VecX& memory() const { return last_memory_; }
@@ -76,6 +79,8 @@ class RadiationStateSpaceLoad final : public Load {
   const std::string& name() const override { return name_; }
   void add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jacobian) const override;
   void commit(const SystemState& state) override;
+  void save_state(std::vector<double>& out) const override;
+  void restore_state(std::span<const double>& in) override;
 
  private:
   std::string name_;

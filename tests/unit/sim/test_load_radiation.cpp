@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <span>
 
 #include "coral/hydro/state_space.hpp"
 #include "coral/sim/load_radiation.hpp"
@@ -122,4 +124,34 @@ TEST(RadiationLoad, StateSpaceMatchesClosedForm) {
   }
   EXPECT_LT(worst / scale, 2e-4);
   std::printf("state space: max error %.3e (relative)\n", worst / scale);
+}
+
+TEST(RadiationLoad, CheckpointRestoresExactly) {
+  const double dt = 0.05;
+  hydro::StateSpaceModel m;
+  m.a = MatX::Constant(1, 1, -kA);
+  m.b = MatX::Zero(1, 6);
+  m.b(0, 2) = 1.0;
+  m.c = MatX::Zero(6, 1);
+  m.c(2, 0) = kC;
+  m.states_per_dof = {0, 0, 1, 0, 0, 0};
+  for (int kind = 0; kind < 2; ++kind) {
+    auto make = [&]() -> std::unique_ptr<sim::Load> {
+      if (kind == 0) return std::make_unique<sim::RadiationLoad>("rad", kernels(dt));
+      return std::make_unique<sim::RadiationStateSpaceLoad>("ss", std::vector<int>{0, 1, 2, 3, 4, 5}, MatX::Zero(6, 6), m, dt);
+    };
+    auto a = make(), b = make();
+    for (int n = 0; n <= 200; ++n) commit(*a, n * dt);
+    std::vector<double> saved;
+    a->save_state(saved);
+    std::span<const double> in(saved);
+    b->restore_state(in);
+    EXPECT_TRUE(in.empty());
+    for (int n = 201; n <= 260; ++n) {
+      const double t = n * dt;
+      EXPECT_EQ(memory_force(*a, t, body(t)), memory_force(*b, t, body(t))) << "kind " << kind << " t " << t;
+      commit(*a, t);
+      commit(*b, t);
+    }
+  }
 }
