@@ -1,30 +1,53 @@
 #pragma once
-/// Dynamics of one FE slender-rod line with a prescribed motion of end B (first cut).
+/// Dynamics of one FE slender-rod line with prescribed ("driven") end motions, as a
+/// stand-alone integrator (step) and as a line condensed into a rigid-body Newton iteration
+/// (set_end_target / trial / commit). Theory: doc/drafts/line-dynamics.md.
 ///
-/// Semi-discrete equations (Yang 2009 §2.5.4, statics terms as in line_element.hpp):
-///   M(y) ÿ + R_s(y) − F_d(y, ẏ) = 0,
-///   M  = ∫ Nᵀ [ m̃ I + ρ A_e |r'| (C_a (I − t tᵀ) + C_a,ax t tᵀ) ] N ds  (consistent Hermite mass + added mass,
-///        m̃ = m + ρ_i A_i per unstretched length, t = r'/|r'|, wet part only)
-///   F_d = ∫ Nᵀ [ ½ρ C_d D |r'| |V_n| V_n + ½ρ C_d,ax π D |r'| |V_t| V_t t − c_b (ṙ·n) n ] ds,
-///        V = U(z) − ṙ (Morison drag on the relative velocity, steady current U), seabed damping c_b
-///        where the line touches the seabed;
-///   R_s: elastic, weight/buoyancy, seabed penalty and friction, attachments (StaticSystem).
-/// λ rows are the algebraic stretch constraint (no mass), optionally with internal axial damping
-/// c(r') + (BA/EA) ċ − λ/EA = 0.
+/// Semi-discrete equations (Yang 2009 §2.5.4; element terms in line_dynamic_element.hpp):
+///   M(y) ÿ + R_s(y) − F_d(y, ẏ, t) = 0,
+/// with M the consistent Hermite mass + added mass, R_s the static residual (elastic, weight,
+/// buoyancy, seabed, attachments), F_d the Morison loads on the relative velocity (current and
+/// waves), Froude–Krylov + added-mass wave inertia, seabed damping; λ rows: the stretch constraint
+/// with optional Kelvin–Voigt axial damping.
 ///
-/// Time integration: Newmark average acceleration (β = 1/4, γ = 1/2, the trapezoidal rule on
-/// position and velocity; second order, no numerical damping), the full nonlinear system at t_{n+1}
-/// solved by Newton per step. The tangent is K_s + M/(β dt²) + C γ/(β dt) with C = −∂F_d/∂ẏ; the
-/// dependence of the added mass on the tangent direction is left out of the tangent (it is in the
-/// residual, so the converged step is exact; Newton converges slightly slower than quadratically).
-/// Prescribed end positions are set at t_{n+1}; their velocity and acceleration follow from the
-/// Newmark relations. Linear solver: Eigen SparseLU, analyzePattern once, factorize per iteration.
-#include <Eigen/Sparse>
-#include <Eigen/SparseLU>
+/// Time integration: Newmark average acceleration (β = 1/4, γ = 1/2 — the trapezoidal rule, i.e.
+/// 2nd-order Adams–Moulton, on position and velocity; unconditionally stable for the linearised
+/// system, second order, no numerical damping), all forces at t_{n+1} (implicit), Newton on
+///   J = K + M/(β dt²) + C γ/(β dt),  K = ∂R/∂y, C = ∂R/∂ẏ.
+/// Linear solver: banded LU without pivoting (line_band.hpp; half-bandwidth 14, allocated once).
+/// Modified Newton (options.reuse_tangent): the factorisation is kept across iterations and steps
+/// while the residual falls fast enough; a fresh tangent is built when it does not.
+/// Nothing allocates in set_end_target/trial/commit/step.
+///
+/// ---- Coupling usage (simulator) -------------------------------------------------------------
+/// A "driven" end is a pinned or clamped end (its position is prescribed): end A and/or end B.
+/// Per time step t_n → t_{n+1} = t_n + dt, inside the body Newton iteration:
+///   for each body iterate:
+///     line.set_end_target(End::kB, x_B, v_B, a_B);  // fairlead at t_{n+1} [m, m/s, m/s²]
+///     (end A: an anchor keeps its position unless set; a second body sets it too)
+///     line.trial();                                 // line solved for these targets (warm start)
+///     F = line.trial_end_force(End::kB);            // [N] force ON the body at the fairlead
+///     Kc = line.end_stiffness(End::kB, End::kB);    // 3x3: −∂F_B/∂x_B  [N/m]
+///     (lines between two bodies: also end_stiffness(kA, kB), (kB, kA), (kA, kA))
+///   line.commit();                                  // once the body step is accepted
+/// Meaning of the condensed tangent: the Schur complement S = J_dd − J_df J_ff⁻¹ J_fd of the line's
+/// dynamic tangent on the driven-end positions d (f: all other unknowns), so S = −dF/dx_end under the
+/// condition that the end velocity and acceleration vary with the end position as Newmark says,
+///   v = v_n + dt/2 (a_n + a),  a = 4 (x − x_n − dt v_n)/dt² − a_n   (∂v/∂x = 2/dt, ∂a/∂x = 4/dt²),
+/// i.e. it already contains the end node's inertia and damping for the body integrator's own
+/// Newmark β = 1/4, γ = 1/2 with the same dt. It is evaluated with the last factorised tangent
+/// (after a full-Newton trial: the tangent of the last iteration; with reuse_tangent possibly a few
+/// steps old — call refresh_tangent() for the tangent at the converged trial).
+/// Moments: the model has pinned (zero moment) or clamped (rigid) ends and no rotational spring,
+/// so no end moment is exposed; a flex joint is not modelled (see doc/drafts/line-dynamics.md).
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
+#include "coral/lines/line_band.hpp"
+#include "coral/lines/line_dynamic_element.hpp"
 #include "coral/lines/line_statics.hpp"
+#include "coral/lines/line_waves.hpp"
 
 namespace coral::lines {
 
@@ -64,55 +87,109 @@ struct DynamicOptions {
   double axial_damping_ratio = 0.0;
   StretchLaw stretch = StretchLaw::kHookean;
   double ei_floor_ratio = 1e-8;  ///< as StaticOptions
+  /// Modified Newton: keep the factorised tangent across iterations and steps; refactorise when
+  /// an iteration reduces the residual by less than `reuse_rate` or after `reuse_max_steps` steps.
+  bool reuse_tangent = false;
+  double reuse_rate = 0.25;
+  int reuse_max_steps = 50;
+  /// Predictor: y_{n+1} ≈ y_n + dt v_n + dt²/2 a_n, then corrected by the linear response of the
+  /// free unknowns to the driven ends' mismatch, −J_ff⁻¹ J_fd (x_target − x_predicted).
+  bool end_predictor = true;
 };
 
-/// Time integrator of one line. Construct from a static solution (zero velocity and acceleration);
-/// step() advances by dt to the given end-B position. No allocation in step() apart from what
-/// Eigen's SparseLU::factorize does internally.
 class LineDynamics {
  public:
+  enum class End { kA = 0, kB = 1 };
+
+  /// From a static solution (zero velocity and acceleration) at time t0 [s].
   LineDynamics(const LineModel& model, const VecX& y_static, const DynamicOptions& options, double t0 = 0.0);
-  LineDynamics(const LineDynamics&) = delete;  ///< holds a StaticSystem referring to a member
+  LineDynamics(const LineDynamics&) = delete;
   LineDynamics& operator=(const LineDynamics&) = delete;
 
-  /// Advances one step to time() + dt with end B at `end_b_position` [m]; its velocity [m/s] and
-  /// acceleration [m/s²] when known (else they follow from the Newmark relations, which leaves an
-  /// O(dt) oscillation in the end acceleration). Throws NumericalError naming the line and the time
-  /// when Newton does not converge.
+  // ---- coupling interface (see the file comment)
+  /// True when the end's position is prescribed (pinned or clamped end).
+  bool driven(End end) const { return driven_[static_cast<int>(end)]; }
+  /// Target of a driven end at t_{n+1}: position [m], velocity [m/s], acceleration [m/s²].
+  void set_end_target(End end, const Vec3& position, const Vec3& velocity, const Vec3& acceleration);
+  /// Target position only: velocity and acceleration follow from the Newmark relations.
+  void set_end_target(End end, const Vec3& position);
+  /// Solves t_n → t_n + dt for the current targets (warm start from the previous trial of this step).
+  /// Throws NumericalError naming the line and time when Newton does not converge.
+  void trial();
+  /// Accepts the last trial as the state at t_{n+1}.
+  void commit();
+  /// Force of the line ON the support at a driven end after trial() [N].
+  Vec3 trial_end_force(End end) const { return -react_[static_cast<int>(end)]; }
+  /// Condensed tangent block −∂F_i/∂x_j [N/m] (i, j driven ends) of the last trial.
+  Mat3 end_stiffness(End i, End j) const;
+  /// Rebuilds and factorises the tangent at the current trial state (exact condensed tangent).
+  void refresh_tangent();
+  /// Wave kinematics (nullptr: still water). The field must outlive this object; it is evaluated
+  /// once per step at the Gauss points of the predicted shape at t_{n+1}.
+  void set_wave_field(const WaveField* waves);
+
+  // ---- stand-alone stepping
+  /// step = set_end_target(B, …) + trial() + commit(). Without velocity and acceleration they follow
+  /// from the Newmark relations (an O(dt) oscillation in the end acceleration).
   void step(const Vec3& end_b_position, const Vec3* end_b_velocity = nullptr, const Vec3* end_b_acceleration = nullptr);
 
-  double time() const { return t_; }
-  const VecX& y() const { return y_; }
-  const VecX& velocity() const { return v_; }
-  const VecX& acceleration() const { return a_; }
-  /// Force on the supports at the current time (includes inertia and drag of the end elements).
+  double time() const { return t_; }                 ///< committed time [s]
+  double dt() const { return opt_.dt; }
+  const VecX& y() const { return yn_; }              ///< committed unknowns
+  const VecX& velocity() const { return vn_; }
+  const VecX& acceleration() const { return an_; }
+  const VecX& trial_y() const { return y_; }
+  /// Force on the supports at the committed time (includes inertia and drag of the end elements).
   EndForce end_a() const;
   EndForce end_b() const;
   int last_iterations() const { return last_iterations_; }
   int total_iterations() const { return total_iterations_; }
+  int factorisations() const { return factorisations_; }
+  const LineModel& model() const { return model_; }
+  /// Morison load per unstretched length [N/m] at arc length s of the committed state at t (waves and
+  /// current; line_dynamic_element.hpp morison_load).
+  Vec3 morison_load_at(double s) const;
 
  private:
-  void assemble(const VecX& y, const VecX& v, const VecX& acc);
-  void update_kinematics(const VecX& y);
+  void predict();
+  void update_kinematics();
+  void assemble(bool tangent);
+  void factor_and_condense();
+  void update_waves();
 
   LineModel model_;          ///< the line as given (current used by the dynamic drag)
   LineModel static_model_;   ///< same line without current (the static part carries no drag)
   DynamicOptions opt_;
-  StaticSystem sys_;
+  StaticSystem sys_;         ///< scales and constraint flags
+  DynamicEvalContext ctx_;
+  std::vector<DynamicElementData> el_;
+  const WaveField* waves_ = nullptr;
+  std::vector<Vec3> uw_, duw_;   ///< wave velocity / acceleration at the Gauss points
   double t_ = 0.0;
-  double cm_ = 0.0, cc_ = 0.0;  ///< 1/(β dt²), γ/(β dt)
-  VecX y_, v_, a_, yn_, vn_, an_, vt_, at_, R_, dy_;
-  Eigen::SparseMatrix<double> Ks_, J_;
-  std::vector<double> kd_;      ///< dynamic tangent values in J's pattern
-  std::vector<int> slot_;       ///< element entry -> value index
-  std::vector<char> keep_;      ///< value index not in a constrained row/column
+  int n_ = 0;
+  VecX y_, vt_, at_, yn_, vn_, an_, yref_, R_, dy_;
+  std::vector<char> fixed_;      ///< prescribed unknown (driven end positions, clamped tangents)
   std::vector<char> is_lambda_;
-  Vec3 dyn_a_ = Vec3::Zero(), dyn_b_ = Vec3::Zero();  ///< dynamic part of the end-node residual rows
-  Vec3 react_a_ = Vec3::Zero(), react_b_ = Vec3::Zero();
-  bool have_b_kin_ = false;
-  Vec3 b_vel_ = Vec3::Zero(), b_acc_ = Vec3::Zero();
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
-  int last_iterations_ = 0, total_iterations_ = 0;
+  BandMatrix J_, F_;             ///< raw tangent, factorised tangent (prescribed rows/cols identity)
+  bool factored_ = false;
+  int factor_age_ = 0;           ///< steps since the factorisation
+  // Driven ends.
+  bool driven_[2] = {false, false};
+  int node_index_[2] = {0, 0};   ///< r_index of the end node
+  Vec3 target_x_[2], target_v_[2], target_a_[2], last_x_[2];
+  bool target_kin_[2] = {false, false};
+  bool fresh_ = true;            ///< next trial is the first of the step
+  void condense() const;
+  /// Raw tangent rows / columns of the driven unknowns at the last factorisation: entry k ↔ offset k − 14.
+  double jrow_[6][29] = {}, jcol_[6][29] = {};
+  int dof_[6] = {0, 0, 0, 0, 0, 0};             ///< driven unknowns (3 per driven end, end A first)
+  int ndof_ = 0;
+  mutable Eigen::Matrix<double, Eigen::Dynamic, 6> X_;  ///< −J_ff⁻¹ J_fd (free response to driven positions)
+  mutable Eigen::Matrix<double, 6, 6> S_;       ///< condensed tangent
+  mutable bool condensed_ = false;              ///< X_, S_ belong to the current factorisation
+  mutable VecX work_;
+  Vec3 react_[2], react_n_[2];                  ///< trial / committed end reactions (R rows) [N]
+  int last_iterations_ = 0, total_iterations_ = 0, factorisations_ = 0;
 };
 
 /// History of one simulated line.
