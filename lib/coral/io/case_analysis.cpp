@@ -147,9 +147,15 @@ Case parse_case(const CaseNode& root) {
   if (c.bodies.empty()) root["bodies"].fail("a case needs at least one body");
   CaseNode a = root["analysis"];
   if (a.defined()) {
-    a.allow_keys({"frequency", "time"});
+    a.allow_keys({"frequency", "time", "decay"});
     c.frequency = parse_frequency_analysis(a["frequency"]);
     c.time = parse_time_analysis(a["time"]);
+    {  // analysis.decay (coral-decay): body and sea-state names checked there
+      std::vector<std::string> bodies, seas;
+      for (const auto& b : c.bodies) bodies.push_back(b.name);
+      for (const auto& s : c.sea_states) seas.push_back(s.name);
+      c.decay = parse_decay_analysis(a["decay"], bodies, seas);
+    }
     if (c.time.defined) {
       if (c.time.sea_state.empty()) {
         if (!c.sea_states.empty()) c.time.sea_state = c.sea_states.front().name;

@@ -11,6 +11,7 @@
 
 #include "coral/core/error.hpp"
 #include "coral/core/types.hpp"
+#include "coral/io/case_decay.hpp"
 #include "coral/io/case_lines.hpp"
 #include "coral/io/case_connectors.hpp"
 
@@ -171,6 +172,7 @@ struct Case {
   std::vector<BodySpec> bodies;
   FrequencyAnalysisSpec frequency;
   TimeAnalysisSpec time;
+  DecayAnalysisSpec decay;             ///< analysis.decay (coral-decay; case_decay.hpp)
   std::vector<OutputPointSpec> points;
   std::vector<LineTypeSpec> line_types;
   std::vector<LineSpec> lines;
