@@ -76,18 +76,31 @@ DepthIntegrals depth_integrals(double k, double depth, double z1, double z2) {
   return r;
 }
 
-CVec6 maccamy_fuchs_excitation(const VerticalColumn& c, const Vec3& ref, double omega, double beta, double depth,
-                               double rho, double g) {
-  CVec6 f = CVec6::Zero();
+ColumnWave column_wave(const VerticalColumn& c, double z_ref, double omega, double depth, double rho, double g) {
+  ColumnWave w;
+  w.k = env::wave_number(omega, depth, g);
   const double top = std::min(c.z_top, 0.0);
-  if (!(c.z_bottom < top) || !(c.radius > 0)) return f;
-  const double k = env::wave_number(omega, depth, g);
+  if (!(c.z_bottom < top) || !(c.radius > 0)) return w;
+  const double k = w.k;
   const DepthIntegrals di = depth_integrals(k, depth, c.z_bottom, top);
-  const Complex phase = std::exp(Complex(0.0, -k * (c.x * std::cos(beta) + c.y * std::sin(beta))));
-  const Complex unit = rho * g * c.radius * maccamy_fuchs_coefficient(k * c.radius) * phase;  // per unit length / Z
+  const Complex unit = rho * g * c.radius * maccamy_fuchs_coefficient(k * c.radius);  // per unit length and Z
+  w.force = unit * di.z;
+  w.moment = unit * (di.zz - z_ref * di.z);
+  if (c.z_top >= 0) {  // far-field drift of surface-piercing columns only
+    const double cg_over_c = env::group_velocity(omega, depth, g) * k / omega;
+    const double full = env::is_infinite_depth(depth) ? -std::max(60.0 / k, -c.z_bottom) : -depth;
+    const double fraction =
+        depth_integrals(k, depth, std::max(c.z_bottom, full), 0.0).z2 / depth_integrals(k, depth, full, 0.0).z2;
+    w.drift = 0.5 * rho * g * cg_over_c * maccamy_fuchs_drift_cross_section(k * c.radius) / k * fraction;
+  }
+  return w;
+}
+
+CVec6 maccamy_fuchs_excitation(const VerticalColumn& c, const ColumnWave& w, const Vec3& ref, double beta) {
+  CVec6 f = CVec6::Zero();
   const double cb = std::cos(beta), sb = std::sin(beta);
-  const Complex fh = unit * di.z;                      // int f dz
-  const Complex mz = unit * (di.zz - ref.z() * di.z);  // int (z - z_ref) f dz
+  const Complex phase = std::exp(Complex(0.0, -w.k * (c.x * cb + c.y * sb)));
+  const Complex fh = w.force * phase, mz = w.moment * phase;
   f(0) = fh * cb;
   f(1) = fh * sb;
   // M = r x F with r = (dx, dy, z - z_ref), F = (F_x, F_y, 0)
@@ -97,21 +110,22 @@ CVec6 maccamy_fuchs_excitation(const VerticalColumn& c, const Vec3& ref, double 
   return f;
 }
 
-Vec6 maccamy_fuchs_mean_drift(const VerticalColumn& c, const Vec3& ref, double omega, double beta, double depth,
-                              double rho, double g) {
+Vec6 maccamy_fuchs_mean_drift(const VerticalColumn& c, const ColumnWave& w, const Vec3& ref, double beta) {
   Vec6 f = Vec6::Zero();
-  const double top = std::min(c.z_top, 0.0);
-  if (!(c.z_bottom < top) || !(c.radius > 0) || c.z_top < 0) return f;  // only surface-piercing columns
-  const double k = env::wave_number(omega, depth, g);
-  const double cg_over_c = env::group_velocity(omega, depth, g) * k / omega;
-  const double full_depth = env::is_infinite_depth(depth) ? -std::max(60.0 / k, -c.z_bottom) : -depth;
-  const double fraction =
-      depth_integrals(k, depth, std::max(c.z_bottom, full_depth), 0.0).z2 / depth_integrals(k, depth, full_depth, 0.0).z2;
-  const double force = 0.5 * rho * g * cg_over_c * maccamy_fuchs_drift_cross_section(k * c.radius) / k * fraction;
-  f(0) = force * std::cos(beta);
-  f(1) = force * std::sin(beta);
+  f(0) = w.drift * std::cos(beta);
+  f(1) = w.drift * std::sin(beta);
   f(5) = (c.x - ref.x()) * f(1) - (c.y - ref.y()) * f(0);
   return f;
+}
+
+CVec6 maccamy_fuchs_excitation(const VerticalColumn& c, const Vec3& ref, double omega, double beta, double depth,
+                               double rho, double g) {
+  return maccamy_fuchs_excitation(c, column_wave(c, ref.z(), omega, depth, rho, g), ref, beta);
+}
+
+Vec6 maccamy_fuchs_mean_drift(const VerticalColumn& c, const Vec3& ref, double omega, double beta, double depth,
+                              double rho, double g) {
+  return maccamy_fuchs_mean_drift(c, column_wave(c, ref.z(), omega, depth, rho, g), ref, beta);
 }
 
 }  // namespace coral::hydro

@@ -71,4 +71,16 @@ CVec6 maccamy_fuchs_excitation(const VerticalColumn& c, const Vec3& ref, double 
 Vec6 maccamy_fuchs_mean_drift(const VerticalColumn& c, const Vec3& ref, double omega, double heading_rad,
                               double depth, double rho, double g);
 
+/// The heading-independent part of the two functions above for one column and frequency
+/// (Bessel functions and depth integrals evaluated once; then each heading is cheap).
+struct ColumnWave {
+  double k = 0.0;            ///< wave number [rad/m]
+  Complex force{0.0, 0.0};   ///< int f dz / phase [N/m]
+  Complex moment{0.0, 0.0};  ///< int (z - z_ref) f dz / phase [N m/m]
+  double drift = 0.0;        ///< mean drift force magnitude [N/m^2]
+};
+ColumnWave column_wave(const VerticalColumn& c, double z_ref, double omega, double depth, double rho, double g);
+CVec6 maccamy_fuchs_excitation(const VerticalColumn& c, const ColumnWave& w, const Vec3& ref, double heading_rad);
+Vec6 maccamy_fuchs_mean_drift(const VerticalColumn& c, const ColumnWave& w, const Vec3& ref, double heading_rad);
+
 }  // namespace coral::hydro
