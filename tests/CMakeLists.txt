@@ -25,7 +25,7 @@ foreach(module core io env hydro post lines freq report connect sim)
   coral_gtest(unit_${module} LABEL unit DIR ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module} LIBS coral_${module})
 endforeach()
 set(verification_libs coral_freq coral_hydro coral_env coral_io coral_post coral_lines)
-foreach(optional coral_connect coral_sim)
+foreach(optional coral_connect coral_sim coral_app_common)  # app_common: the case -> model builders
   if(TARGET ${optional})
     list(APPEND verification_libs ${optional})
   endif()

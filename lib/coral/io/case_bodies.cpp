@@ -158,7 +158,7 @@ BodySpec parse_body(const CaseNode& n) {
   b.where = n.where();
   n.allow_keys({"name", "position", "orientation_deg", "mass", "mass_matrix", "centre_of_gravity", "radii_of_gyration",
                 "inertia", "hydrodynamics", "linear_stiffness", "linear_damping", "quadratic_damping",
-                "morison_members", "wind_areas"});
+                "morison_members", "wind_areas", "external_force"});
   b.name = n.required("name").str();
   if (n["position"].defined()) b.position = n["position"].vec3(dim::length);
   if (n["orientation_deg"].defined()) {
@@ -213,6 +213,7 @@ BodySpec parse_body(const CaseNode& n) {
         members[i]["name"].fail("duplicate member name '" + b.members.back().name + "'");
   }
   for (auto& w : n["wind_areas"].items()) b.wind_areas.push_back(parse_wind_area(w));
+  if (n["external_force"].defined()) b.external_force = parse_external_force(n["external_force"]);
   return b;
 }
 

@@ -13,6 +13,7 @@
 #include "coral/core/types.hpp"
 #include "coral/io/case_decay.hpp"
 #include "coral/io/case_lines.hpp"
+#include "coral/io/case_loads.hpp"
 #include "coral/io/case_connectors.hpp"
 
 namespace coral::io {
@@ -120,6 +121,7 @@ struct BodySpec {
   Mat6 quadratic_damping = Mat6::Zero();
   std::vector<MorisonMemberSpec> members;
   std::vector<WindAreaSpec> wind_areas;
+  std::optional<ExternalForceSpec> external_force;  ///< time-domain tests (case_loads.hpp)
   SourceLocation where;
 };
 
