@@ -1,11 +1,13 @@
 #include "study_run.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
 #include <cerrno>
 #include <cstring>
 #include <chrono>
@@ -33,6 +35,38 @@ using report::VariantRecord;
 namespace {
 
 std::mutex g_log_mutex;
+
+/// Interruption: SIGINT/SIGTERM are forwarded to the running tools (each runs in its own process
+/// group, so a Ctrl-C reaches coral-report only and it forwards the signal), no further variant starts,
+/// and the interrupted variants are recorded as failed (so the next run does them again).
+constexpr int kMaxChildren = 256;
+std::atomic<pid_t> g_children[kMaxChildren];
+volatile std::sig_atomic_t g_stop = 0;
+
+extern "C" void on_signal(int sig) {
+  g_stop = sig;
+  for (auto& c : g_children) {
+    const pid_t pid = c.load();
+    if (pid > 0) ::kill(-pid, sig);  // the tool's process group
+  }
+}
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+/// Slot of a running child in g_children (-1 when all are taken: then it is not forwarded).
+int register_child(pid_t pid) {
+  for (int i = 0; i < kMaxChildren; ++i) {
+    pid_t expected = 0;
+    if (g_children[i].compare_exchange_strong(expected, pid)) return i;
+  }
+  return -1;
+}
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -196,18 +230,28 @@ bool run_variant(const Plan& p, const fs::path& dir) {
   for (const auto& a : p.argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_t pid = 0;
-  const int err = posix_spawn(&pid, p.argv[0].c_str(), &fa, nullptr, args.data(), environ);
+  // each tool in its own process group, so that a forwarded signal reaches its children too
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  const int err = posix_spawn(&pid, p.argv[0].c_str(), &fa, &attr, args.data(), environ);
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   int status = 0, code = 127;
   if (err == 0) {
+    const int slot = register_child(pid);
+    if (g_stop) ::kill(-pid, SIGTERM);  // interrupted between the check and the spawn
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
+    if (slot >= 0) g_children[slot].store(0);
     code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const bool ok = err == 0 && code == 0 && fs::exists(p.folder / "out" / "summary.json");
   std::string msg;
   if (err != 0) msg = "could not start " + p.exe.string() + ": " + std::strerror(err);
+  else if (g_stop && code != 0) msg = "interrupted (signal " + std::to_string(static_cast<int>(g_stop)) + ")";
   else if (code != 0) msg = "exit code " + std::to_string(code) + ": " + last_lines(log_file, 2);
   else if (!ok) msg = "the tool wrote no summary.json";
   write_record(p, ok ? "ok" : "failed", code, wall, msg);
@@ -220,7 +264,7 @@ bool run_variant(const Plan& p, const fs::path& dir) {
 size_t run_plans(const std::vector<const Plan*>& todo, unsigned jobs, const fs::path& dir) {
   std::atomic<size_t> next{0}, failed{0};
   auto worker = [&] {
-    for (size_t i; (i = next++) < todo.size();)
+    for (size_t i; !g_stop && (i = next++) < todo.size();)
       if (!run_variant(*todo[i], dir)) ++failed;
   };
   std::vector<std::thread> pool;
@@ -234,6 +278,7 @@ size_t run_plans(const std::vector<const Plan*>& todo, unsigned jobs, const fs::
 }  // namespace
 
 int run_study(const CommonOptions& common, const StudyRunOptions& opt) {
+  install_signal_handlers();
   const report::Study study = report::parse_study(common.case_file, common.overrides);
   const fs::path dir = fs::absolute(opt.output_given ? common.output_dir : fs::path(study.name)).lexically_normal();
   const fs::path tool_dir = opt.tool_dir.empty() ? self_dir() : fs::absolute(opt.tool_dir);
@@ -277,6 +322,11 @@ int run_study(const CommonOptions& common, const StudyRunOptions& opt) {
                   " unchanged, " + std::to_string(std::min<size_t>(opt.jobs, std::max<size_t>(todo.size(), 1))) +
                   " at a time");
     run_plans(todo, opt.jobs, dir);
+    if (g_stop) {
+      note(dir, "study " + study.name + ": interrupted (signal " + std::to_string(static_cast<int>(g_stop)) +
+                    "); finished variants stay done, run the same command again to resume");
+      return 2;
+    }
   }
   std::vector<VariantRecord> records;
   for (const auto& p : plans) records.push_back(status_of(p));

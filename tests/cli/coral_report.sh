@@ -7,6 +7,7 @@
 #  - --list-variants / --variant K / --collect in another folder gives the same tables, and so does
 #    templates/slurm_study_array.sh run against a stand-in sbatch;
 #  - a variant whose tool does not exist fails, the report says which and exits 2;
+#  - an interrupted study (SIGINT) keeps its finished variants and a second run does only the rest;
 #  - with chromium installed: headless render, every <img> loaded (data-broken-images="0"),
 #    screenshot written. Without chromium this part prints SKIP (install: apt-get install chromium).
 set -u
@@ -177,6 +178,44 @@ printf 'name: x\nbase_case: a.yaml\ntool: coral-rao\nvariants:\n  - name: a\n   
 rc=$?
 check "bad key: exit code $rc (expected 1)" test $rc -eq 1
 check "bad key: message names file:line and key" grep -q "bad.yaml:6.*sett" "$tmp/bad.log"
+
+# --- 5b. interruption and resume, with a stand-in tool that only sleeps (--tool-dir)
+mkdir -p "$tmp/tools"
+cat > "$tmp/tools/coral-fake" <<'FT'
+#!/usr/bin/env bash
+# stand-in tool: sleeps (last argument [s] times FAKE_SCALE) and writes out/summary.json
+out=""; prev=""; last=""
+for a in "$@"; do [ "$prev" = "-o" ] && out=$a; prev=$a; last=$a; done
+sleep "$(awk -v a="$last" -v s="${FAKE_SCALE:-1}" 'BEGIN { print a * s }')"
+mkdir -p "$out" && echo "{\"slept\": $last}" > "$out/summary.json"
+FT
+chmod +x "$tmp/tools/coral-fake"
+cat > "$tmp/slow.yaml" <<EOF
+name: slow
+base_case: $src/templates/seed_spar.yaml
+tool: coral-fake
+variants:
+  - {name: "v{s}", arguments: ["{s}"], matrix: {s: [0.1, 0.2, 4, 5]}}
+quantities:
+  - {name: slept, unit: s, from: summary.json, path: slept}
+tables:
+  - {name: t, title: Slept, quantities: [slept]}
+EOF
+"$tool" "$tmp/slow.yaml" -o "$tmp/slow" -j 2 --tool-dir "$tmp/tools" --no-plots > "$tmp/slow1.log" 2>&1 &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid
+rc=$?
+check "interrupted: exit code $rc (expected 2)" test $rc -eq 2
+check "interrupted: logged" grep -q "interrupted (signal 2)" "$tmp/slow/study.log"
+check "interrupted: no report written" test ! -e "$tmp/slow/report.html"
+check "interrupted: the short variants are done" bash -c "grep -q '\"ok\"' '$tmp/slow/variants/v0.1/variant.json' && grep -q '\"ok\"' '$tmp/slow/variants/v0.2/variant.json'"
+FAKE_SCALE=0.05 "$tool" "$tmp/slow.yaml" -o "$tmp/slow" -j 2 --tool-dir "$tmp/tools" --no-plots > "$tmp/slow2.log" 2>&1
+rc=$?
+check "resumed: exit code $rc (expected 0): $(tail -2 "$tmp/slow2.log")" test $rc -eq 0
+check "resumed: only the interrupted variants ran" grep -q "2 to run, 2 unchanged" "$tmp/slow/study.log"
+check "resumed: complete report" grep -q '"complete": true' "$tmp/slow/summary.json"
 
 # --- 6. headless rendering (needs chromium)
 browser=$(command -v chromium || command -v chromium-browser || true)
