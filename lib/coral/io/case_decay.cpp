@@ -69,7 +69,7 @@ DecayAnalysisSpec parse_decay_analysis(const CaseNode& n, const std::vector<std:
   if (!n.defined()) return s;
   s.defined = true;
   n.allow_keys({"duration", "dt", "displacement", "rotation_deg", "sea_state", "static_equilibrium", "radiation", "drag",
-                "skip_cycles", "min_amplitude_ratio", "tests"});
+                "skip_cycles", "min_amplitude_ratio", "drift_correction", "tests"});
   if (n["duration"].defined()) s.duration = n["duration"].non_negative(n["duration"].quantity(dim::time), "s");
   if (n["dt"].defined()) s.dt = n["dt"].non_negative(n["dt"].quantity(dim::time), "s");
   if (n["displacement"].defined()) s.displacement = n["displacement"].positive(n["displacement"].quantity(dim::length), "m");
@@ -88,6 +88,7 @@ DecayAnalysisSpec parse_decay_analysis(const CaseNode& n, const std::vector<std:
   if (s.skip_cycles < 0 || s.skip_cycles > 1000) n["skip_cycles"].fail("must be in [0, 1000]");
   if (n["min_amplitude_ratio"].defined())
     s.min_amplitude_ratio = n["min_amplitude_ratio"].in_range(n["min_amplitude_ratio"].number(), 0.0, 0.5);
+  s.drift_correction = n.boolean_or("drift_correction", false);
   for (auto& t : n["tests"].items()) {
     s.tests.push_back(parse_test(t, bodies));
     for (size_t j = 0; j + 1 < s.tests.size(); ++j)

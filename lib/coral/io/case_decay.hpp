@@ -14,6 +14,8 @@
 ///     drag: true                     # Morison and quadratic drag on (false: linear damping only)
 ///     skip_cycles: 0                 # leading cycles left out of the means and the zeta(A) fit; default 0
 ///     min_amplitude_ratio: 0.01      # the analysis stops at the first extreme below this fraction of the largest
+///     drift_correction: false        # remove a slow drift of the oscillation centre (another mode of a coupled
+///                                    #   hull) by moving averages over one period (post/decay_analysis.hpp)
 ///     tests:                         # default: every body, every DOF, with the default offsets
 ///       - body: spar                 # case body name (required)
 ///         dof: heave                 # surge | sway | heave | roll | pitch | yaw, or 1..6 (required)
@@ -57,6 +59,7 @@ struct DecayAnalysisSpec {
   bool drag = true;
   long skip_cycles = 0;
   double min_amplitude_ratio = 0.01;
+  bool drift_correction = false;
   std::vector<DecayTestSpec> tests;    ///< empty: all DOFs of all bodies
   SourceLocation where;
 };

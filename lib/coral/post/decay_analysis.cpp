@@ -132,6 +132,26 @@ DecayResult analyse_decay(std::span<const double> x, double dt, const DecayOptio
     const double m = median(aitken);
     if (std::isfinite(m)) xe = m;
   }
+  if (o.drift_correction && e.crossings.size() >= 3) {
+    // period in samples from the crossings of the first pass, then y <- y - MA_T(y) three times
+    const double tp = 2.0 * (e.crossings.back() - e.crossings.front()) / static_cast<double>(e.crossings.size() - 1);
+    const auto w = static_cast<size_t>(std::llround(tp));
+    if (w >= 4 && w < x.size()) {
+      for (size_t j = 0; j < x.size(); ++j) y[j] = x[j] - xe;
+      std::vector<double> prefix(x.size() + 1), ma(x.size());
+      for (int pass = 0; pass < 3; ++pass) {
+        prefix[0] = 0.0;
+        for (size_t j = 0; j < y.size(); ++j) prefix[j + 1] = prefix[j] + y[j];
+        const size_t h = w / 2, n = y.size();
+        for (size_t j = 0; j < n; ++j) {
+          const size_t c = std::clamp(j, h, n - 1 - h);  // window held inside the record at the ends
+          ma[j] = (prefix[c + h + 1] - prefix[c - h]) / static_cast<double>(2 * h + 1);
+        }
+        for (size_t j = 0; j < n; ++j) y[j] -= ma[j];
+      }
+      e = extract(y, o.min_amplitude_ratio);
+    }
+  }
   r.equilibrium = xe;
   for (double c : e.crossings) r.crossings.push_back(o.t0 + c * dt);
   for (size_t j = 0; j < e.values.size(); ++j) r.extrema.push_back({o.t0 + e.times[j] * dt, e.values[j]});

@@ -46,6 +46,12 @@ struct DecayOptions {
   size_t max_cycles = 0;            ///< at most this many cycles used (0: all)
   double min_amplitude_ratio = 0.01;  ///< extremes below this fraction of the largest end the analysis
   double t0 = 0.0;                  ///< time of the first sample [s]
+  /// Remove a slow drift of the oscillation centre (e.g. the surge mode in a pitch decay of a
+  /// coupled hull): y <- y - MA_T(y) three times, MA_T the centred moving average over one period T
+  /// of the first pass (held inside the record at its ends). A slow mode of frequency W keeps the
+  /// fraction (1 - sinc(W T / 2))^3 of its amplitude; the decaying oscillation itself changes by
+  /// O((2 pi zeta)^2) of its amplitude, alternating between peaks and troughs.
+  bool drift_correction = false;
 };
 
 struct DecayExtreme {

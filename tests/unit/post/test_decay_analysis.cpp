@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "coral/post/decay_analysis.hpp"
 
@@ -85,4 +86,30 @@ TEST(DecayAnalysis, NoiseFloorAndBadInput) {
   EXPECT_THROW(analyse_decay(flat, 0.0), std::invalid_argument);
   o.min_amplitude_ratio = 1.0;
   EXPECT_THROW(analyse_decay(x, 0.1, o), std::invalid_argument);
+}
+
+TEST(DecayAnalysis, DriftCorrectionRemovesASlowMode) {
+  // Pitch-like decay (Tn = 56 s, zeta = 0.015) on top of a slow surge-like mode (267 s, 40 % of the
+  // amplitude, zeta = 0.02): without the correction the per-cycle damping scatters; with it the
+  // mean damping is within 5 % and the period within 0.5 %.
+  const double dt = 0.25;
+  auto fast = linear_decay(56.0, 0.015, 2.0, 0.0, dt, 500.0);
+  const auto slow = linear_decay(267.0, 0.02, 0.8, 0.0, dt, 500.0);
+  for (size_t j = 0; j < fast.size(); ++j) fast[j] += slow[j];
+  DecayOptions o;
+  o.equilibrium = 0.0;
+  const auto raw = analyse_decay(fast, dt, o);
+  o.drift_correction = true;
+  const auto r = analyse_decay(fast, dt, o);
+  const double td = 56.0 / std::sqrt(1.0 - 0.015 * 0.015);
+  EXPECT_NEAR(r.damping_ratio, 0.015, 0.05 * 0.015) << "uncorrected " << raw.damping_ratio;
+  EXPECT_NEAR(r.period, td, 0.005 * td) << "uncorrected " << raw.period;
+  EXPECT_LT(r.damping_std, 0.3 * raw.damping_std);
+  std::printf("drift: zeta %.5f (raw %.5f, exact 0.015), Td %.3f s (raw %.3f, exact %.3f), std %.4f (raw %.4f)\n",
+              r.damping_ratio, raw.damping_ratio, r.period, raw.period, td, r.damping_std, raw.damping_std);
+  // A pure decay changes little: O((2 pi zeta)^2) (measured -1.5 % in zeta, -0.03 % in Tn at zeta = 0.05).
+  const auto x = linear_decay(28.0, 0.05, 2.0, 0.0, 0.5, 400.0);
+  const auto c = analyse_decay(x, 0.5, o);
+  EXPECT_NEAR(c.damping_ratio, 0.05, 0.02 * 0.05);
+  EXPECT_NEAR(c.undamped_period, 28.0, 5e-4 * 28.0);
 }
