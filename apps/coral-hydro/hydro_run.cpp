@@ -10,7 +10,7 @@
 #include "coral/core/error.hpp"
 #include "coral/core/log.hpp"
 #include "coral/core/text.hpp"
-#include "coral/hydro/column_hull.hpp"
+#include "coral/hydro/hull_from_case.hpp"
 #include "coral/io/case_model.hpp"
 #include "coral/io/json.hpp"
 #include "coral/io/output_set.hpp"
@@ -18,44 +18,6 @@
 namespace coral::app {
 
 namespace {
-
-SourceLocation at_key(const SourceLocation& w, const std::string& key) { return {w.file, w.line, w.key + "." + key}; }
-
-hydro::MorisonMember to_member(const io::MorisonMemberSpec& s) {
-  hydro::MorisonMember m;
-  m.name = s.name;
-  m.end_a = s.end_a;
-  m.end_b = s.end_b;
-  m.diameter = s.diameter;
-  m.width = s.width;
-  m.height = s.height;
-  m.inner_diameter = s.inner_diameter;
-  m.loads = s.loads == "drag" ? hydro::MemberLoads::kDrag : hydro::MemberLoads::kFull;
-  m.ca = s.ca;
-  m.cm = s.cm.value_or(1.0 + s.ca);
-  m.plate_area = s.end_plate_area;
-  m.plate_ca = s.end_plate_ca;
-  m.buoyancy = s.buoyancy.value_or(true);  // the generating case has no WAMIT data
-  m.elements = s.elements;
-  return m;
-}
-
-std::vector<double> output_headings(const io::Case& c, double step) {
-  std::vector<double> h;
-  const int n = static_cast<int>(std::lround(360.0 / step));
-  for (int k = 0; k < n; ++k) h.push_back(k * step);
-  for (double b : c.frequency.headings_deg) {
-    double w = std::fmod(b, 360.0);
-    if (w < 0) w += 360.0;
-    h.push_back(w);
-  }
-  std::sort(h.begin(), h.end());
-  std::vector<double> out;
-  for (double b : h)
-    if (out.empty() || b - out.back() > 1e-9) out.push_back(b);
-  if (out.back() > 360.0 - 1e-9) out.pop_back();
-  return out;
-}
 
 std::string fmt(double v, int digits = 5) { return format_number(v, digits); }
 
@@ -106,36 +68,8 @@ void run_hydro(const CommonOptions& common, const HydroRunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const io::Case c = io::read_case(common.case_file, common.overrides);
   const SourceLocation file{c.file.string(), 0, ""};
-  if (!c.frequency.defined || c.frequency.omega.size() < 2)
-    throw InputError({c.file.string(), 1, "analysis.frequency"}, "coral-hydro needs analysis.frequency with at least 2 frequencies");
-  std::vector<hydro::HullBody> bodies;
-  for (const auto& b : c.bodies) {
-    if (b.wamit) throw InputError(at_key(b.where, "hydrodynamics.wamit"),
-                                  "coral-hydro generates the WAMIT data of this body; remove hydrodynamics.wamit from the generating case");
-    if (b.orientation_deg.norm() > 0)
-      throw InputError(at_key(b.where, "orientation_deg"), "coral-hydro needs body axes parallel to the inertial axes ([0, 0, 0])");
-    if (b.members.empty()) throw InputError(at_key(b.where, "morison_members"), "body '" + b.name + "' has no members to generate data from");
-    hydro::HullBody hb;
-    hb.name = b.name;
-    hb.position = b.position;
-    for (const auto& m : b.members) hb.members.push_back(to_member(m));
-    bodies.push_back(std::move(hb));
-  }
-  const double depth = c.environment.water_depth;
-  for (const auto& is : hydro::check_hull(bodies, depth))
-    throw InputError(at_key(c.bodies[is.body].members[is.member].where, is.key), is.message);
-  bool any_buoyant = false;
-  for (const auto& b : bodies)
-    for (const auto& m : b.members) any_buoyant = any_buoyant || hydro::classify_member(m) == hydro::MemberRole::kColumn ||
-                                                  hydro::classify_member(m) == hydro::MemberRole::kHull;
-  if (!any_buoyant) throw InputError(at_key(c.bodies.front().where, "morison_members"), "no buoyant member: nothing floats");
-
-  hydro::HullOptions ho;
-  ho.rho = c.environment.water_density;
-  ho.g = c.environment.gravity;
-  ho.depth = depth;
-  ho.omega = c.frequency.omega;
-  ho.headings_deg = output_headings(c, opt.heading_step);
+  const std::vector<hydro::HullBody> bodies = hydro::hull_bodies(c);
+  hydro::HullOptions ho = hydro::hull_options(c, opt.heading_step);
   ho.omega_top = opt.omega_top;
   if (ho.omega_top > 0 && ho.omega_top < ho.omega.back())
     throw InputError({"--omega-top", 0, ""}, "must be >= the largest case frequency " + fmt(ho.omega.back()) + " rad/s");
