@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <sstream>
 
@@ -124,6 +125,8 @@ TEST(Extremes, NarrowBandGaussianIsRayleigh) {
     EXPECT_NEAR(f2.scale, std::sqrt(2.0) * sigma, 0.05 * sigma) << "seed " << seed;
     const double expected = sigma * std::sqrt(2.0 * std::log(p.rate * 10800.0));
     const auto w3 = estimate_extreme(x, dt);
+    std::printf("Gaussian seed %u: k2 %.3f c2/sigma %.3f, weibull-3 MPM %.4f vs %.4f (%+.2f %%)\n", seed, f2.shape,
+                f2.scale / sigma, w3.mpm, expected, 100.0 * (w3.mpm / expected - 1.0));
     EXPECT_EQ(w3.method, "weibull-3");
     EXPECT_NEAR(w3.mpm, expected, 0.025 * expected) << "seed " << seed << " k " << w3.fit.shape;
     EXPECT_NEAR(w3.gaussian_mpm, expected, 0.005 * expected);
@@ -154,6 +157,8 @@ TEST(Extremes, QuadraticTransformFollowsTheGaussianMpm) {
     const double a = std::sqrt(2.0 * std::log(p.rate * 10800.0));
     const double expected = a + eps * a * a;
     const auto w3 = estimate_extreme(z, dt);
+    std::printf("x + 0.1 x^2 seed %u: weibull-3 MPM %.4f vs %.4f (%+.2f %%), Rayleigh %.4f (%+.1f %%)\n", seed, w3.mpm,
+                expected, 100.0 * (w3.mpm / expected - 1.0), w3.gaussian_mpm, 100.0 * (w3.gaussian_mpm / expected - 1.0));
     EXPECT_NEAR(w3.mpm, expected, 0.035 * expected) << "seed " << seed << " k " << w3.fit.shape;
     EXPECT_LT(w3.fit.shape, 1.8) << "a heavier tail than Rayleigh";
     EXPECT_LT(w3.gaussian_mpm, 0.85 * expected) << "the Gaussian assumption under-predicts";
@@ -171,6 +176,8 @@ TEST(Extremes, GumbelOnBlockMaximaOfIndependentSamples) {
   o.method = ExtremeMethod::GumbelBlocks;
   o.blocks = 40;
   const auto est = estimate_extreme(x, 1.0, o);
+  std::printf("white noise, gumbel-blocks: MPM %.4f vs %.4f (%+.2f %%)\n", est.mpm, 2.0 * 3.7418,
+              100.0 * (est.mpm / (2.0 * 3.7418) - 1.0));
   EXPECT_EQ(est.method, "gumbel-blocks");
   EXPECT_NEAR(est.mpm, 2.0 * 3.7418, 0.04 * 2.0 * 3.7418) << "beta " << est.fit.scale << " mu " << est.fit.location;
   EXPECT_NEAR(est.cycles, 10800.0 / 5000.0, 1e-9);
