@@ -64,6 +64,13 @@ std::string readme(const io::Case& c, const hydro::GeneratedHull& g, const std::
 
 }  // namespace
 
+/// The command as a user would type it: the tool name without its path, then the arguments.
+static std::string tool_command(const CommonOptions& common) {
+  CommonOptions c = common;
+  if (!c.argv.empty()) c.argv.front() = std::filesystem::path(c.argv.front()).filename().string();
+  return command_line(c);
+}
+
 void run_hydro(const CommonOptions& common, const HydroRunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const io::Case c = io::read_case(common.case_file, common.overrides);
@@ -89,7 +96,10 @@ void run_hydro(const CommonOptions& common, const HydroRunOptions& opt) {
   const auto stage = common.output_dir / (".coral-hydro-staging-" + prefix);
   std::filesystem::create_directories(stage);
   hydro::WamitOptions wo{ho.rho, ho.g, 1.0};
-  g.db.write_wamit((stage / prefix).string(), wo);
+  io::WamitWriteOptions wr;
+  wr.digits = opt.digits;
+  wr.header = "coral-hydro " + prefix + " (generated, see README.md)";
+  g.db.write_wamit((stage / prefix).string(), wo, wr);
   for (const char* ext : {".1", ".3", ".hst", ".9"}) {
     const auto src = stage / (prefix + ext);
     if (!std::filesystem::exists(src)) throw Error("coral-hydro: writer produced no " + src.string());
@@ -97,11 +107,11 @@ void run_hydro(const CommonOptions& common, const HydroRunOptions& opt) {
   }
   std::filesystem::remove_all(stage);
 
-  out.open("README.md") << readme(c, g, prefix, command_line(common), bodies);
+  out.open("README.md") << readme(c, g, prefix, tool_command(common), bodies);
   io::Json j = io::Json::object();
   j["tool"] = "coral-hydro";
   j["case"] = c.file.string();
-  j["command"] = command_line(common);
+  j["command"] = tool_command(common);
   j["prefix"] = prefix;
   j["omega_rad_s"] = io::Json::numbers({g.internal_omega.front(), g.internal_omega.back()});
   j["frequencies"] = g.internal_omega.size();

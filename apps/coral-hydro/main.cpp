@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
           ("prefix", po::value<std::string>()->default_value(""), "file prefix (default: the case name)")
           ("omega-top", po::value<double>()->default_value(0.0),
            "end of the frequency grid [rad/s]; 0 = max(3 w_max, 5)")
+          ("digits", po::value<int>()->default_value(17), "significant digits of the WAMIT files (17: exact round trip)")
           ("heading-step", po::value<double>()->default_value(15.0),
            "step of the full-circle output heading grid [deg] (the case headings are added)");
       },
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
         opt.prefix = vm["prefix"].as<std::string>();
         opt.omega_top = vm["omega-top"].as<double>();
         opt.heading_step = vm["heading-step"].as<double>();
+        opt.digits = vm["digits"].as<int>();
+        if (opt.digits < 6 || opt.digits > 17) throw coral::InputError({"--digits", 0, ""}, "must be in [6, 17]");
         if (opt.omega_top < 0) throw coral::InputError({"--omega-top", 0, ""}, "must be >= 0");
         if (!(opt.heading_step > 0 && opt.heading_step <= 90) || std::abs(360.0 / opt.heading_step - std::round(360.0 / opt.heading_step)) > 1e-9)
           throw coral::InputError({"--heading-step", 0, ""}, "must divide 360 and be in (0, 90] deg");
