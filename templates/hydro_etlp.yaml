@@ -1,5 +1,5 @@
-# CORAL template (coral-hydro input): the extended TLP (ETLP) of Yang (2009), chapter 5, table 5.1,
 # tool: coral-hydro
+# CORAL template (coral-hydro input): the extended TLP (ETLP) of Yang (2009), chapter 5, table 5.1,
 # for the generated database in data/etlp/.
 #   coral-hydro templates/hydro_etlp.yaml -o data/etlp --prefix etlp
 # From table 5.1 / sec. 5.2-5.3: water depth 1,127.7 m, draft 32.6 m, displacement 90,017 st

@@ -1,5 +1,5 @@
-# CORAL template: the RM3 two-body point absorber (float + spar/plate) described by members for
 # tool: coral-hydro
+# CORAL template: the RM3 two-body point absorber (float + spar/plate) described by members for
 # coral-hydro, to compare the generated database with WAMIT's rm3 run in ../shared/data/wamit/rm3
 # (tests/verification/test_hydro_rm3.cpp, doc/drafts/coral-hydro.md).
 #   coral-hydro templates/hydro_rm3.yaml -o OUT --prefix rm3

@@ -1,5 +1,5 @@
-# CORAL template (coral-hydro input): the dry-tree semisubmersible and the truss during truss mating,
 # tool: coral-hydro
+# CORAL template (coral-hydro input): the dry-tree semisubmersible and the truss during truss mating,
 # Yang (2009) chapter 7 (tables 7.1-7.2), as two bodies in one database (data/semi_truss/).
 #   coral-hydro templates/hydro_semi_truss.yaml -o data/semi_truss --prefix semi_truss
 # From sec. 7.3: semisubmersible at a constant 40.0 ft (12.19 m) draft with 2.0 ft (0.61 m) freeboard

@@ -1,5 +1,5 @@
-# CORAL template (coral-hydro input): the truss spar of Yang (2009), chapter 4 (tables 4.1-4.3),
 # tool: coral-hydro
+# CORAL template (coral-hydro input): the truss spar of Yang (2009), chapter 4 (tables 4.1-4.3),
 # the hull of templates/seed_spar.yaml, for the generated database in data/spar/.
 #   coral-hydro templates/hydro_spar.yaml -o data/spar --prefix spar
 # Geometry and its assumptions A1-A5 and A9 as in templates/seed_spar.yaml (hard tank 28.6 m x 68.9 m

@@ -1,5 +1,5 @@
-# CORAL template (coral-hydro input): the four-column TLP of Yang (2009), chapter 6, table 6.1
 # tool: coral-hydro
+# CORAL template (coral-hydro input): the four-column TLP of Yang (2009), chapter 6, table 6.1
 # (Kim et al. 2001), for the generated database in data/tlp/.
 #   coral-hydro templates/hydro_tlp.yaml -o data/tlp --prefix tlp
 # From table 6.1 / sec. 6.2: water depth 914.36 m; four circular columns D = 16.46 m, centre to centre
