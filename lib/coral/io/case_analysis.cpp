@@ -147,7 +147,8 @@ Case parse_case(const CaseNode& root) {
   if (c.bodies.empty()) root["bodies"].fail("a case needs at least one body");
   CaseNode a = root["analysis"];
   if (a.defined()) {
-    a.allow_keys({"frequency", "time", "decay"});
+    a.allow_keys({"frequency", "time", "decay", "simulation"});
+    c.simulation = parse_simulation(a["simulation"]);  // coral-sim (case_sim.hpp)
     c.frequency = parse_frequency_analysis(a["frequency"]);
     c.time = parse_time_analysis(a["time"]);
     {  // analysis.decay (coral-decay): body and sea-state names checked there

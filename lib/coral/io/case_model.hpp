@@ -15,6 +15,7 @@
 #include "coral/io/case_lines.hpp"
 #include "coral/io/case_loads.hpp"
 #include "coral/io/case_connectors.hpp"
+#include "coral/io/case_sim.hpp"
 
 namespace coral::io {
 
@@ -175,6 +176,7 @@ struct Case {
   FrequencyAnalysisSpec frequency;
   TimeAnalysisSpec time;
   DecayAnalysisSpec decay;             ///< analysis.decay (coral-decay; case_decay.hpp)
+  SimulationSpec simulation;           ///< analysis.simulation (coral-sim; case_sim.hpp)
   std::vector<OutputPointSpec> points;
   std::vector<LineTypeSpec> line_types;
   std::vector<LineSpec> lines;
