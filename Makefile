@@ -3,10 +3,12 @@ BUILD_DIR ?= build/release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 DEMO_DIR ?= out/demo
 
-# Exactly the Debian packages the build, tests, benchmarks and plots need.
+# Exactly the Debian packages the build, tests, benchmarks and plots need (chromium: headless check
+# that coral-report bundles render).
 PACKAGES := cmake g++ make pkg-config libeigen3-dev libyaml-cpp-dev libfftw3-dev libsuitesparse-dev \
   libboost-program-options-dev libboost-iostreams-dev libboost-filesystem-dev libboost-system-dev \
-  libgnuplot-iostream-dev gnuplot-nox libgtest-dev libgmock-dev libbenchmark-dev
+  libgnuplot-iostream-dev gnuplot-nox libgtest-dev libgmock-dev libbenchmark-dev \
+  chromium
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
