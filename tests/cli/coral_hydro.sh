@@ -39,10 +39,11 @@ check "README.md states the method and the no-interaction limit" grep -q "No int
 check "README.md gives the regenerating command" grep -q "coral-hydro .*hydro_semi_truss.yaml" "$out/README.md"
 check "no staging folder left" bash -c "! ls -a '$out' | grep -q staging"
 
-# 2. coral-irf on the generated spar database: Kramers-Kronig error of every non-negligible diagonal pair < 5 %
+# 2. coral-irf on the generated spar database (kernel horizon 400 s: the spar heave kernel is long):
+#    Kramers-Kronig error of every non-negligible diagonal pair < 5 %
 irf="$bin/coral-irf"
 if [ -x "$irf" ]; then
-  "$irf" "$src/templates/seed_spar_wamit.yaml" -o "$tmp/irf" -q --no-plots --pairs diagonal > "$tmp/log" 2>&1
+  "$irf" "$src/templates/seed_spar_wamit.yaml" -o "$tmp/irf" -q --no-plots --pairs diagonal --duration 400 > "$tmp/log" 2>&1
   rc=$?
   check "coral-irf on data/spar exits 0 (got $rc)" test $rc -eq 0
   worst=$(grep -o '"kk_error_given_a_inf": [0-9.eE+-]*' "$tmp/irf/summary.json" | awk '{ if ($2 > m) m = $2 } END { print m + 0 }')
