@@ -1,5 +1,6 @@
 #include "common/sim_loads_build.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "coral/core/log.hpp"
@@ -7,6 +8,7 @@
 #include "coral/core/text.hpp"
 #include "coral/env/airy.hpp"
 #include "coral/freq/frequency_system.hpp"
+#include "coral/hydro/hydro_diagnostics.hpp"
 #include "coral/hydro/qtf_synthesis.hpp"
 #include "coral/hydro/qtf_table.hpp"
 #include "coral/hydro/retardation.hpp"
@@ -182,6 +184,11 @@ SimLoads build_sim_loads(const io::Case& c, const io::TimeAnalysisSpec& time, st
       if (grp.db->has_a_infinite()) given = group_matrix(grp.db->a_infinite(), grp, t);
       hydro::RetardationOptions ro;
       ro.dt = time.dt;
+      // check band as coral-irf: 0.7 x the lowest irregular-frequency spike (Ogilvie A(inf) median, state-space fit)
+      double lowest = 0.0;
+      for (const auto& sp : hydro::irregular_frequency_spikes(*grp.db))
+        if (lowest == 0.0 || sp.omega < lowest) lowest = sp.omega;
+      ro.check_omega_max = 0.7 * lowest;
       const hydro::RetardationResult rr =
           hydro::compute_retardation(grp.db->omega(), a, b, given ? &*given : nullptr, ro);
       // A(inf): Ogilvie (consistent with K) for the pairs with a kernel, PER = 0 (or the last A) otherwise
@@ -212,21 +219,35 @@ SimLoads build_sim_loads(const io::Case& c, const io::TimeAnalysisSpec& time, st
       if (opt.radiation == SimLoadOptions::Radiation::kConvolution) {
         out.loads.push_back(std::make_unique<sim::RadiationLoad>(name, std::move(kern), opt.radiation_added_mass));
       } else {
+        // fitted below the first irregular frequency (check band, as coral-irf) with the same A(inf) as the
+        // convolution (Ogilvie: K(i w) = B + i w (A - A(inf)) then decays like K(0)/(i w), which a strictly
+        // proper rational function can follow; a PER = 0 value off by a little leaves a term growing with w)
         std::vector<hydro::PairFit> fits;
-        const auto& w = grp.db->omega();
+        std::vector<double> w;
+        for (double x : rr.omega)
+          if (x <= rr.check_omega_max * (1 + 1e-12)) w.push_back(x);
+        const MatX ainf_fit = ainf;
+        double worst = 0.0;
         for (const auto& q : kern.pairs) {
           std::vector<Complex> kw(w.size());
           for (size_t k = 0; k < w.size(); ++k)
-            kw[k] = Complex(b[k](q.i, q.j), w[k] * (a[k](q.i, q.j) - ainf(q.i, q.j)));
+            kw[k] = Complex(b[k](q.i, q.j), w[k] * (a[k](q.i, q.j) - ainf_fit(q.i, q.j)));
           hydro::PairFit pf;
           pf.i = static_cast<size_t>(q.i);
           pf.j = static_cast<size_t>(q.j);
           pf.fit = hydro::fit_rational_auto(w, kw, opt.state_space_max_order, opt.state_space_tolerance, q.i == q.j);
+          worst = std::max(worst, pf.fit.error);
           fits.push_back(std::move(pf));
         }
         const hydro::StateSpaceModel ss = hydro::assemble_state_space(dofs.size(), fits);
-        out.notes.push_back(name + ": state-space model with " + std::to_string(ss.states()) + " states");
-        out.loads.push_back(std::make_unique<sim::RadiationStateSpaceLoad>(name, dofs, ainf, ss, time.dt,
+        if (!(ss.max_real_pole() < 0)) throw NumericalError(name + ": state-space model has a pole with Re >= 0");
+        for (size_t i = 0; i < dofs.size(); ++i)
+          for (size_t j = 0; j < dofs.size(); ++j)
+            out.added_mass_infinite(dofs[i], dofs[j]) = ainf_fit(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+        out.notes.push_back(name + ": state-space model with " + std::to_string(ss.states()) + " states fitted up to " +
+                            format_number(w.empty() ? 0.0 : w.back()) + " rad/s, largest pair fit error " +
+                            format_number(100 * worst, 3) + " %");
+        out.loads.push_back(std::make_unique<sim::RadiationStateSpaceLoad>(name, dofs, ainf_fit, ss, time.dt,
                                                                             opt.radiation_added_mass));
       }
     }
