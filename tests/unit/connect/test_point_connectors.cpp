@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -200,4 +201,40 @@ TEST(LiftingLine, TensionOnlyAndPayOut) {
   EXPECT_EQ(ld.force.norm(), 0.0);  // slack: 16 m < 20 m
   l.evaluate(5.0, a, b, ld);
   EXPECT_NEAR(ld.force[8], 1e9 * 1.0 / 15.0, 1e-3);  // pulls B up towards A
+}
+
+TEST(ConnectorCost, EvaluateTimePerCall) {
+  TensionerParams p;
+  p.nominal_tension = 5.249e6;
+  p.accumulator_length = 7.62;
+  p.friction = 0.025;
+  p.stroke_down = -3.81;
+  p.stroke_up = 3.81;
+  Tensioner t("t", p, Vec3::UnitZ());
+  KeelGuideParams k;
+  k.stiffness = 1e8;
+  k.gap = 0.05;
+  k.preload = 1e5;
+  k.friction.mu_dynamic = 0.3;
+  k.friction.mu_static = 0.5;
+  k.friction.mode = FrictionLaw::Mode::kStickSlip;
+  KeelGuide g("k", k, Vec3::UnitZ());
+  std::mt19937 rng(3);
+  const NodeState a = tu::random_node(rng, 1.0, 0.05, 0.5);
+  NodeState b = a;
+  b.position += Vec3(0.07, 0.02, 0.3);
+  ConnectorLoad l;
+  const int n = 200000;
+  double sink = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < n; ++i) {
+    b.velocity.z() = 1e-6 * i;
+    t.evaluate(0.0, a, b, l);
+    sink += l.force[8];
+    g.evaluate(0.0, a, b, l);
+    sink += l.force[6];
+  }
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n;
+  std::printf("tensioner + keel guide evaluate (load and 12x12 tangents): %.3f us per pair (checksum %.3e)\n", us, sink);
+  EXPECT_LT(us, 50.0);
 }
