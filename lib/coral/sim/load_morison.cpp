@@ -62,6 +62,10 @@ MorisonLoad::MorisonLoad(std::string name, int body, const hydro::MorisonBody& m
     cb_.push_back(std::cos(waves.heading[n]));
     sb_.push_back(std::sin(waves.heading[n]));
     amp_.push_back(waves.complex_amplitude(n));
+    const double e3 = env::is_infinite_depth(opt_.depth) ? 0.0 : std::exp(-2.0 * waves.wave_number[n] * opt_.depth);
+    e2h_.push_back(e3);
+    inv_m_.push_back(1.0 / (1.0 - e3));
+    inv_p_.push_back(1.0 / (1.0 + e3));
   }
   ph_.assign(om_.size(), Complex(0.0, 0.0));
 }
@@ -101,10 +105,11 @@ bool MorisonLoad::kinematics(const Vec3& p, double t, Vec3& u, Vec3& a, double& 
     if (deep) {
       fc = fs = fp = std::exp(k * z);
     } else {
-      const double e1 = std::exp(k * z), e2 = std::exp(-k * (z + 2.0 * h)), e3 = std::exp(-2.0 * k * h);
-      fc = (e1 + e2) / (1.0 - e3);
-      fs = (e1 - e2) / (1.0 - e3);
-      fp = (e1 + e2) / (1.0 + e3);
+      // e^{-k(z+2h)} = e^{-2kh} / e^{kz}: one exponential per component and point
+      const double e1 = std::exp(k * z), e3 = e2h_[n], e2 = e3 / e1;
+      fc = (e1 + e2) * inv_m_[n];
+      fs = (e1 - e2) * inv_m_[n];
+      fp = (e1 + e2) * inv_p_[n];
     }
     const double uh = w * fc * c.real();                       // Re{ω fc c}
     const double uw = -w * fs * c.imag();                      // Re{i ω fs c}

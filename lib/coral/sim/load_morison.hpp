@@ -84,6 +84,7 @@ class MorisonLoad final : public Load {
   double size_ = 1.0;                 ///< [m] body size for the finite-difference step
   // waves
   std::vector<double> k_, cb_, sb_, om_;
+  std::vector<double> e2h_, inv_m_, inv_p_;  ///< e^{-2kh}, 1/(1 - e^{-2kh}), 1/(1 + e^{-2kh}) per component
   std::vector<Complex> amp_;
   mutable std::vector<Complex> ph_;   ///< A_n r(t) e^{iω_n t} (scratch)
   mutable double ph_time_ = -1e300;
