@@ -41,11 +41,11 @@ TEST(HydroRm3, GeneratedAgainstWamit) {
     bool excitation;
     double limit;  // asserted bound on the worst relative difference over 0.3-1.0 rad/s (0: tabulated only)
   };
-  // measured (this commit): the method meets 20 % only for the spar/plate heave added mass and, up to
-  // 1 rad/s, the float heave excitation and the spar heave excitation; the rest is tabulated
+  // measured: within 20-25 % up to 1 rad/s for the float heave excitation, the spar heave excitation and
+  // the spar surge and heave added mass; the rest is tabulated (doc/drafts/coral-hydro.md)
   const Q qs[] = {{"float X1", 0, true, 0.0},  {"float X3", 2, true, 0.20},  {"float A11", 0, false, 0.0},
                   {"float A33", 2, false, 0.0}, {"spar X7", 6, true, 0.0},    {"spar X9", 8, true, 0.25},
-                  {"spar A77", 6, false, 0.0},  {"spar A99", 8, false, 0.05}};
+                  {"spar A77", 6, false, 0.20}, {"spar A99", 8, false, 0.05}};
   std::printf("RM3, generated vs WAMIT (relative difference of |X| or A, beta = 0):\n");
   std::printf("%-10s %10s %10s %8s | %10s %10s %8s\n", "quantity", "mean 0.3-1.5", "worst", "at w", "mean 0.3-1.0",
               "worst", "at w");

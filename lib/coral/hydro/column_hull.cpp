@@ -292,6 +292,13 @@ GeneratedHull generate_hull(const std::vector<HullBody>& bodies, const HullOptio
         for (Eigen::Index j = 0; j < m.cols(); ++j)
           if (std::abs(m(i, j)) < 1e-10 * std::sqrt(peak(i) * peak(j))) m(i, j) = 0.0;
   }
+  // the strip and plate coefficients are double-body (rigid free surface) values, i.e. the omega -> 0
+  // limit: they anchor A(0), and A(inf) = A(0) - [A(0) - A(inf)]_KK
+  const MatX a_strip = a_inf;
+  {
+    const CausalAddedMass shift = causal_added_mass(wi, b_int, MatX::Zero(nd, nd), {wi.front()});
+    a_inf = a_strip - shift.a_zero;
+  }
   const CausalAddedMass am = causal_added_mass(wi, b_int, a_inf, wo);
   g.kernel_length = am.kernel_length;
   const std::vector<MatX>& b_out = b_int;
@@ -334,7 +341,7 @@ GeneratedHull generate_hull(const std::vector<HullBody>& bodies, const HullOptio
 
   g.db.set_source("coral-hydro");
   g.db.set_radiation(wo, am.a, b_out);
-  g.db.set_a_zero(am.a_zero);
+  g.db.set_a_zero(a_strip);
   g.db.set_a_infinite(a_inf);
   g.db.set_excitation(std::move(x));
   g.db.set_hydrostatics(c);

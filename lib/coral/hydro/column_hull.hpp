@@ -19,12 +19,13 @@
 ///   added mass rho C_a,p V_p (C_a,p from the member, default 2/pi = thin disc on both sides)
 ///   and the matching diffraction force rho C_a,p V_p a_axial.
 ///
-/// Radiation: A(inf) is the sum of the section and end added masses; B(omega) follows from
+/// Radiation: the sum of the section and end added masses is the double-body (rigid free surface)
+/// value, i.e. A(0); B(omega) follows from
 /// the excitation by the Haskind relation (haskind.hpp, eq. H1) on a heading grid that
 /// resolves the hull (N >= k D_max + 12 headings, D_max the largest horizontal distance
 /// between load points); A(omega) = A(inf) - (1/omega) int_0^T K(t) sin(omega t) dt with
 /// K(t) = (2/pi) int B cos (retardation.hpp eq. 1-2, power-law tail beyond the internal grid),
-/// so A and B are a Kramers-Kronig pair; A(0) = A(inf) - int_0^T t K(t) dt.
+/// so A and B are a Kramers-Kronig pair; A(inf) = A(0) + int_0^T t K(t) dt.
 /// Hydrostatics: MorisonBody (buoyant members: volume, centre of buoyancy, waterplane), no
 /// weight term. Mean drift: MacCamy-Fuchs far field (eq. MF3) of each surface-piercing column,
 /// surge, sway and yaw; heave, roll and pitch drift are zero (the method gives none).

@@ -96,8 +96,10 @@ TEST(ColumnHull, SingleColumnLimits) {
   const GeneratedHull g = generate_hull({b}, o);
   const auto& db = g.db;
   const double a = 5, d = 30;
-  EXPECT_NEAR(db.a_infinite()(0, 0), kRho * kPi * a * a * d, 1e-9 * kRho * kPi * a * a * d);
-  EXPECT_NEAR(db.a_infinite()(2, 2), kRho * 4.0 / 3.0 * a * a * a, 1e-6 * kRho * a * a * a);
+  // strip and disc coefficients are the double-body (omega -> 0) values: the PER = -1 row
+  EXPECT_NEAR(db.a_zero()(0, 0), kRho * kPi * a * a * d, 1e-9 * kRho * kPi * a * a * d);
+  EXPECT_NEAR(db.a_zero()(2, 2), kRho * 4.0 / 3.0 * a * a * a, 1e-6 * kRho * a * a * a);
+  EXPECT_LT(db.a_infinite()(0, 0), db.a_zero()(0, 0));
   EXPECT_NEAR(db.hydrostatics()(2, 2), kRho * kG * kPi * a * a, 1e-6 * kRho * kG * kPi * a * a);
   // no weight term: C44 = rho g (I_wp + V z_B)
   const double c44 = kRho * kG * (kPi * std::pow(a, 4) / 4 - kPi * a * a * d * d / 2);
