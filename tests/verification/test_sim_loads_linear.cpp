@@ -216,3 +216,38 @@ TEST(SimLoadsLinear, BargeMatchesRao) {
   }
   std::printf("barge: %.2f s wall\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
+
+// bodies[].external_force (io/case_loads.hpp): parsed with units, built into one ExternalForceLoad
+// with its ramp and release; a release before the end of the ramp is rejected with the key's line.
+TEST(SimLoadsLinear, ExternalForceKeys) {
+  const std::string base = R"(coral: 1
+name: push
+environment: {water_depth: 100}
+bodies:
+  - name: box
+    mass: 1000
+    radii_of_gyration: [1, 1, 1]
+    external_force: {force: ["100 kN", 0, 0], moment: [0, 0, 5.0e3], ramp: 10, release_time: RELEASE}
+analysis:
+  time: {duration: 60, dt: 0.1}
+)";
+  auto text = [&](const std::string& r) { return std::string(base).replace(base.find("RELEASE"), 7, r); };
+  const io::Case c = io::read_case(write_case("push", text("50")));
+  ASSERT_TRUE(c.bodies[0].external_force.has_value());
+  EXPECT_DOUBLE_EQ(c.bodies[0].external_force->force.x(), 1.0e5);
+  app::SimLoads loads = app::build_sim_loads(c, c.time);
+  ASSERT_EQ(loads.loads.size(), 1u);
+  EXPECT_EQ(loads.loads[0]->name(), "external.box");
+  sim::BodyState b;
+  sim::SystemState s;
+  s.bodies = std::span<const sim::BodyState>(&b, 1);
+  VecX f = VecX::Zero(6);
+  s.time = 5.0;
+  loads.loads[0]->add(s, f, nullptr);
+  EXPECT_NEAR(f[0], 0.5e5, 1e-6) << "half-way up the ramp";
+  f.setZero();
+  s.time = 50.0;
+  loads.loads[0]->add(s, f, nullptr);
+  EXPECT_EQ(f[0], 0.0) << "released";
+  EXPECT_THROW(io::read_case(write_case("push_bad", text("5"))), InputError);
+}
