@@ -50,4 +50,20 @@ class RampedForce final : public Load {
   double ramp_;
 };
 
+/// Generalised force f on body `body` while t < release [s] (static offset, then free decay).
+class HeldForce final : public Load {
+ public:
+  HeldForce(int body, const Vec6& f, double release) : body_(body), f_(f), release_(release) {}
+  const std::string& name() const override { return name_; }
+  void add(const SystemState& s, Eigen::Ref<VecX> force, LoadJacobian*) const override {
+    if (s.time < release_) force.segment<6>(6 * body_) += f_;
+  }
+
+ private:
+  std::string name_ = "held";
+  int body_;
+  Vec6 f_;
+  double release_;
+};
+
 }  // namespace coral::sim::test

@@ -127,7 +127,7 @@ std::unique_ptr<Simulator> moored(double dt) {
   lines::DynamicOptions dopt;
   dopt.dt = dt;
   dopt.tolerance = 1e-11;
-  s->add_coupling(std::make_unique<LineCoupling>(chain(Vec3(-110.0, 0.0, -100.0), point, 16), Attachment{-1, {}},
+  s->add_coupling(std::make_unique<LineCoupling>(chain(Vec3(-110.0, 0.0, -100.0), point, 16), Attachment{},
                                                  Attachment{0, point}, dopt, lines::StaticOptions{}, 0.0,
                                                  std::vector<double>{0.5}));
   s->solve_static();
