@@ -4,7 +4,7 @@
 # usage: bench/run_all.sh [BUILD_DIR] [REPEATS]
 #   BUILD_DIR  CMake build folder (Release) holding bench/ and bin/ (default: build/release)
 #   REPEATS    runs of each whole case (default: 5); min / median / max wall time are printed
-# Build first:  cmake --build BUILD_DIR -j1 --target bench_rao coral-rao
+# Build first:  cmake --build BUILD_DIR -j1 --target bench_rao bench_lines_spar coral-rao
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$(cd "${1:-$ROOT/build/release}" && pwd)
@@ -16,6 +16,7 @@ echo "== build: $BUILD"
 shopt -s nullglob
 for exe in "$BUILD"/bench/*; do
   [[ -x "$exe" && -f "$exe" ]] || continue
+  [[ "$(basename "$exe")" == bench_lines_spar ]] && continue  # not a Google Benchmark: run once below
   echo "== $(basename "$exe")"
   "$exe" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 done
@@ -39,3 +40,10 @@ time_case() {
 
 cd "$ROOT"
 time_case "coral-rao templates/seed_spar.yaml --no-plots" "$BUILD/bin/coral-rao" templates/seed_spar.yaml --no-plots
+
+# Line dynamics: the seed spar's 9 mooring lines, 3 h of prescribed fairlead motion (one run; prints
+# wall and CPU time, real-time factor and the tension accuracy against dt/4 over 600 s).
+if [[ -x "$BUILD/bench/bench_lines_spar" ]]; then
+  echo "== bench_lines_spar (3 h, dt 0.2 s, outputs every 0.05 s)"
+  "$BUILD/bench/bench_lines_spar" --dt 0.2 --duration 10800 --ref-window 600
+fi

@@ -60,6 +60,7 @@ LineDynamics::LineDynamics(const LineModel& model, const VecX& y_static, const D
   duw_ = uw_;
   y_ = y_static;
   yn_ = y_static;
+  yp_ = y_static;
   yref_ = y_static;
   vn_.setZero(n_);
   an_.setZero(n_);
@@ -137,7 +138,12 @@ void LineDynamics::predict() {
   const double dt = opt_.dt;
   for (int i = 0; i < n_; ++i) {
     const size_t u = static_cast<size_t>(i);
-    y_[i] = (is_lambda_[u] || fixed_[u]) ? yn_[i] : yn_[i] + dt * vn_[i] + 0.5 * dt * dt * an_[i];
+    if (fixed_[u])
+      y_[i] = yn_[i];
+    else if (is_lambda_[u])
+      y_[i] = opt_.lambda_extrapolation ? 2.0 * yn_[i] - yp_[i] : yn_[i];  // linear in time
+    else
+      y_[i] = yn_[i] + dt * vn_[i] + 0.5 * dt * dt * an_[i];
   }
   if (opt_.end_predictor && factored_ && ndof_ > 0) {
     if (!condensed_) condense();
@@ -313,6 +319,7 @@ void LineDynamics::trial() {
 }
 
 void LineDynamics::commit() {
+  yp_ = yn_;
   yn_ = y_;
   vn_ = vt_;
   an_ = at_;

@@ -95,6 +95,9 @@ struct DynamicOptions {
   /// Predictor: y_{n+1} ≈ y_n + dt v_n + dt²/2 a_n, then corrected by the linear response of the
   /// free unknowns to the driven ends' mismatch, −J_ff⁻¹ J_fd (x_target − x_predicted).
   bool end_predictor = true;
+  /// Predictor of the multipliers λ (no Newmark kinematics of their own): linear extrapolation
+  /// 2 λ_n − λ_{n−1} (true) or λ_n (false).
+  bool lambda_extrapolation = true;
 };
 
 class LineDynamics {
@@ -167,7 +170,7 @@ class LineDynamics {
   std::vector<Vec3> uw_, duw_;   ///< wave velocity / acceleration at the Gauss points
   double t_ = 0.0;
   int n_ = 0;
-  VecX y_, vt_, at_, yn_, vn_, an_, yref_, R_, dy_;
+  VecX y_, vt_, at_, yn_, vn_, an_, yp_, yref_, R_, dy_;  ///< yp_: committed unknowns of t_{n−1}
   std::vector<char> fixed_;      ///< prescribed unknown (driven end positions, clamped tangents)
   std::vector<char> is_lambda_;
   BandMatrix J_, F_;             ///< raw tangent, factorised tangent (prescribed rows/cols identity)
