@@ -32,7 +32,9 @@ test: deps build
 
 demo: deps build
 	$(BUILD_DIR)/bin/coral-rao templates/seed_spar.yaml -o $(DEMO_DIR)
+	$(BUILD_DIR)/bin/coral-report templates/studies/spar_screening.yaml -o $(DEMO_DIR)/screening
 	@echo "demo results and plots: $(DEMO_DIR)/ (summary.json, rao.csv, natural_periods.csv, response.csv, *.png, *.svg)"
+	@echo "demo report: $(DEMO_DIR)/screening/report.html (three seed-spar variants compared)"
 
 bench: deps build
 	bash bench/run_all.sh $(BUILD_DIR)
