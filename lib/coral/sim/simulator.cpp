@@ -122,16 +122,7 @@ void Simulator::kinematics_from_unknowns() {
     d.ag1 = 2.0 * (d.vg1 - d.vg) / dt - d.ag;
     d.w1 = d.E * (2.0 * d.dth / dt - d.w);  // body-frame trapezoidal rule (Simo & Wong 1991)
     d.alpha1 = 2.0 * (d.w1 - d.w) / dt - d.alpha;
-    const Vec3 c = d.R1 * b.cog;
-    BodyState& s = trial_[i];
-    s.rotation = d.R1;
-    s.position = d.xg1 - c;
-    s.angular_velocity = d.w1;
-    s.velocity = d.vg1 - d.w1.cross(c);
-    s.angular_acceleration = d.alpha1;
-    s.acceleration = d.ag1 - d.alpha1.cross(c) - d.w1.cross(d.w1.cross(c));
-    s.displacement.head<3>() = s.position - b.rest_position;
-    s.displacement.tail<3>() = so3_log(d.R1 * b.rest_rotation.transpose());
+    reference_point_state(b, d.R1, d.xg1, d.vg1, d.ag1, d.w1, d.alpha1, trial_[i]);
     const Mat3 inertia = d.R1 * b.inertia_cog * d.R1.transpose();
     d.h1 << b.mass * d.vg1, inertia * d.w1;
   }
@@ -276,16 +267,7 @@ void Simulator::initialise() {
       d.w1 = d.w;
       d.ag1 = d.ag;
       d.alpha1 = d.alpha;
-      const Vec3 c = d.R * b.cog;
-      BodyState& s = trial_[i];
-      s.rotation = d.R;
-      s.position = d.xg - c;
-      s.angular_velocity = d.w;
-      s.velocity = d.vg - d.w.cross(c);
-      s.angular_acceleration = d.alpha;
-      s.acceleration = d.ag - d.alpha.cross(c) - d.w.cross(d.w.cross(c));
-      s.displacement.head<3>() = s.position - b.rest_position;
-      s.displacement.tail<3>() = so3_log(d.R * b.rest_rotation.transpose());
+      reference_point_state(b, d.R, d.xg, d.vg, d.ag, d.w, d.alpha, trial_[i]);
     }
   };
   at_committed();

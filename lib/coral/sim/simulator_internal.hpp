@@ -23,6 +23,22 @@ struct Simulator::BodyData {
   double scale_x = 1.0, scale_r = 1.0;  ///< residual → equivalent displacement [m/N, rad/(N m)]
 };
 
+/// Reference-point state of a body from its CoG kinematics (position xg [m], velocity vg [m/s],
+/// acceleration ag [m/s²]) and rotation (R, ω [rad/s], ω̇ [rad/s²], inertial axes): the rigid-body
+/// transfer from the CoG at R·cog to the reference point, and the small-motion displacement from rest.
+inline void reference_point_state(const RigidBody& b, const Mat3& R, const Vec3& xg, const Vec3& vg, const Vec3& ag,
+                                  const Vec3& w, const Vec3& alpha, BodyState& s) {
+  const Vec3 c = R * b.cog;
+  s.rotation = R;
+  s.position = xg - c;
+  s.angular_velocity = w;
+  s.velocity = vg - w.cross(c);
+  s.angular_acceleration = alpha;
+  s.acceleration = ag - alpha.cross(c) - w.cross(w.cross(c));
+  s.displacement.head<3>() = s.position - b.rest_position;
+  s.displacement.tail<3>() = so3_log(R * b.rest_rotation.transpose());
+}
+
 struct Simulator::ConnectorLink {
   std::unique_ptr<connect::Connector> connector;
   Attachment a, b;

@@ -160,16 +160,7 @@ void Simulator::load_checkpoint(const std::filesystem::path& path) {
   for (size_t i = 0; i < data_.size(); ++i) {
     BodyData& d = data_[i];
     const RigidBody& b = bodies_[i];
-    const Vec3 c = d.R * b.cog;
-    BodyState& s = state_[i];
-    s.rotation = d.R;
-    s.position = d.xg - c;
-    s.angular_velocity = d.w;
-    s.velocity = d.vg - d.w.cross(c);
-    s.angular_acceleration = d.alpha;
-    s.acceleration = d.ag - d.alpha.cross(c) - d.w.cross(d.w.cross(c));
-    s.displacement.head<3>() = s.position - b.rest_position;
-    s.displacement.tail<3>() = so3_log(d.R * b.rest_rotation.transpose());
+    reference_point_state(b, d.R, d.xg, d.vg, d.ag, d.w, d.alpha, state_[i]);
   }
   initialised_ = true;
 }
