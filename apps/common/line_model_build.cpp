@@ -1,6 +1,13 @@
 #include "common/line_model_build.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include "common/sea_state_build.hpp"
+#include "coral/core/log.hpp"
 #include "coral/core/rotation.hpp"
+#include "coral/freq/linearised_mooring.hpp"
+#include "coral/freq/mean_loads.hpp"
 
 namespace coral::app {
 
@@ -88,6 +95,99 @@ lines::LineModel build_line_model(const io::Case& c, size_t index, const std::st
   }
   m.build();
   return m;
+}
+
+MeanLoads mean_environmental_loads(const io::Case& c, const FrequencyModel& fm, size_t k, const std::string& sea_state) {
+  MeanLoads m;
+  if (sea_state.empty()) return m;
+  const int si = c.sea_state_index(sea_state);
+  if (si < 0) throw InputError({c.file.string(), 0, "--sea-state"}, "no sea state named '" + sea_state + "'");
+  const io::SeaStateSpec& ss = c.sea_states[static_cast<size_t>(si)];
+  const io::BodySpec& bs = c.bodies[k];
+  const freq::BodyModel& bm = fm.system->bodies()[k];
+  m.wind = freq::mean_wind_load(bs.wind_areas, bm.position, bm.rotation, ss.wind, c.environment.air_density);
+  if (bm.members && ss.current.defined()) {
+    const io::CurrentSpec cur = ss.current;
+    const Vec3 dir(std::cos(cur.heading_deg * kDegToRad), std::sin(cur.heading_deg * kDegToRad), 0.0);
+    m.current = freq::mean_current_drag(*bm.members, [&](const Vec3& x) -> Vec3 {
+      return x.z() > 0 ? Vec3::Zero() : Vec3(cur.speed_at(-x.z()) * dir);
+    });
+  }
+  if (bs.wamit && ss.waves.spectrum != "none") {
+    for (const freq::WamitGroup& g : fm.system->groups()) {
+      const auto it = std::find(g.bodies.begin(), g.bodies.end(), static_cast<int>(k));
+      if (it == g.bodies.end()) continue;
+      const size_t db_body = static_cast<size_t>(g.db_bodies[static_cast<size_t>(it - g.bodies.begin())]);
+      const auto table = freq::drift_table(*g.db, &m.drift_source);
+      if (!table) {
+        log::warning("body '" + bs.name + "': no mean-drift data (.12d or .7/.8/.9): no mean wave drift");
+        break;
+      }
+      const auto spectrum = wave_spectrum_of(ss.waves);
+      const env::DirectionalSpreading spreading = spreading_of(ss.waves, *spectrum, c.environment.gravity);
+      const size_t ndir = ss.waves.spreading.type.empty() ? 1 : static_cast<size_t>(ss.waves.spreading.directions);
+      try {
+        m.drift = freq::mean_drift_load(*table, db_body, g.yaw, *spectrum, spreading, ndir, ss.waves.heading_deg * kDegToRad);
+      } catch (const ConfigError& e) {
+        throw InputError(ss.where, "sea state '" + ss.name + "': mean drift on body '" + bs.name + "': " + e.what());
+      }
+      break;
+    }
+  }
+  return m;
+}
+
+int MooredModel::slot(int case_body) const {
+  const auto it = std::find(bodies.begin(), bodies.end(), case_body);
+  return it == bodies.end() ? -1 : static_cast<int>(it - bodies.begin());
+}
+
+VecX MooredModel::environmental_load() const {
+  VecX f = VecX::Zero(static_cast<Eigen::Index>(6 * bodies.size()));
+  for (size_t k = 0; k < bodies.size(); ++k) f.segment<6>(6 * static_cast<Eigen::Index>(k)) = mean_loads[k].total();
+  return f;
+}
+
+MooredModel build_moored_model(const io::Case& c, const FrequencyModel& fm, const std::string& sea_state,
+                               const std::string& remove_line) {
+  MooredModel out;
+  bool removed = remove_line.empty();
+  std::vector<lines::NetworkLine> net;
+  for (size_t i = 0; i < c.lines.size(); ++i) {
+    const io::LineSpec& s = c.lines[i];
+    if (s.name == remove_line) {
+      removed = true;
+      continue;
+    }
+    const io::LineEndSpec* ends[2] = {&s.end_a, &s.end_b};
+    if (ends[0]->kind != io::LineEndSpec::Kind::kBody && ends[1]->kind != io::LineEndSpec::Kind::kBody) continue;
+    lines::NetworkLine nl;
+    for (int e = 0; e < 2; ++e) {
+      const io::LineEndSpec& es = *ends[e];
+      if (es.kind != io::LineEndSpec::Kind::kBody) continue;
+      if (es.direction)
+        throw ConfigError("line '" + s.name + "' (" + es.where.str() +
+                          "): a clamped body end is not supported by moored-body statics (use a pinned end)");
+      const int cb = c.body_index(es.body);
+      if (out.slot(cb) < 0) out.bodies.push_back(cb);
+      nl.end[e] = {out.slot(cb), es.position};
+    }
+    nl.model = build_line_model(c, i, sea_state);
+    net.push_back(std::move(nl));
+    out.case_lines.push_back(i);
+  }
+  if (!removed) throw InputError({c.file.string(), 0, "--remove-line"}, "no line named '" + remove_line + "'");
+  out.network = std::make_unique<lines::MooringNetwork>(std::move(net), static_cast<int>(out.bodies.size()));
+  out.models = freq::moored_body_models(*fm.system, out.bodies, *out.network);
+  for (int cb : out.bodies) {
+    const freq::BodyModel& bm = fm.system->bodies()[static_cast<size_t>(cb)];
+    const io::BodySpec& bs = c.bodies[static_cast<size_t>(cb)];
+    out.mass.push_back(bm.mass(0, 0));
+    out.displaced_volume.push_back(bm.members ? bm.members->hydrostatics().volume : 0.0);
+    out.notes.push_back(bs.wamit ? "WAMIT body: weight and buoyancy of the rest position are taken as balanced" : "");
+    out.mean_loads.push_back(mean_environmental_loads(c, fm, static_cast<size_t>(cb), sea_state));
+  }
+  return out;
 }
 
 }  // namespace coral::app

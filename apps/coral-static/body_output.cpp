@@ -48,61 +48,72 @@ LineCapacity line_capacity(const io::LineSpec& spec, const lines::LineModel& m, 
   return c;
 }
 
-io::Json body_json(MooredBody& b, const BodyEquilibrium& eq) {
-  io::Json o = io::Json::object();
-  o["name"] = b.name;
-  o["offset_m"] = vec_json(eq.offset.head<3>());
-  o["rotation_deg"] = vec_json(rotation_deg(b, eq.pose));   // roll, pitch, yaw from the rest orientation
-  o["rotation_vector_rad"] = vec_json(eq.offset.tail<3>());
-  o["position_m"] = vec_json(eq.pose.position);
-  o["mass_kg"] = b.mass;
-  o["displaced_volume_m3"] = b.displaced_volume;
-  if (!b.note.empty()) o["note"] = b.note;
-  io::Json bal = io::Json::object();
-  bal["rest_weight_buoyancy"] = load_json(b.rest_load);
-  bal["hydrostatic"] = load_json(eq.hydro_load);
-  bal["lines"] = load_json(eq.mooring.load);
-  bal["external"] = load_json(eq.external);
-  bal["residual"] = load_json(eq.residual);
-  o["load_balance"] = bal;
-  o["newton_iterations"] = static_cast<double>(eq.iterations);
-  // Consistent tangent against central finite differences (per 3x3 block, relative to its largest entry).
-  const Mat6 fd = b.mooring.finite_difference_stiffness(eq.pose);
-  const Mat6& k = eq.mooring.stiffness;
+double stiffness_check(MooredModel& m, const lines::Equilibrium& eq) {
+  const MatX fd = m.network->finite_difference_stiffness(eq.poses);
+  const MatX& k = eq.mooring.stiffness;
   double worst = 0.0;
-  for (int bi = 0; bi < 2; ++bi)
-    for (int bj = 0; bj < 2; ++bj) {
+  const Eigen::Index nb = fd.rows() / 3;
+  for (Eigen::Index bi = 0; bi < nb; ++bi)
+    for (Eigen::Index bj = 0; bj < nb; ++bj) {
       const double scale = fd.block<3, 3>(3 * bi, 3 * bj).cwiseAbs().maxCoeff();
       if (scale <= 1e-9 * fd.cwiseAbs().maxCoeff()) continue;
       worst = std::max(worst, (k.block<3, 3>(3 * bi, 3 * bj) - fd.block<3, 3>(3 * bi, 3 * bj)).cwiseAbs().maxCoeff() / scale);
     }
-  io::Json chk = io::Json::object();
-  chk["max_relative_deviation"] = worst;
-  chk["method"] = "central differences, 1 mm and 1e-5 rad";
-  o["stiffness_check"] = chk;
   if (worst > 1e-3)
-    log::warning("body '" + b.name + "': mooring stiffness differs from finite differences by " +
-                 format_number(100 * worst, 3) + " %");
+    log::warning("mooring stiffness differs from finite differences by " + format_number(100 * worst, 3) + " %");
+  return worst;
+}
+
+io::Json body_json(const MooredModel& m, size_t k, const lines::Equilibrium& eq, const VecX& force) {
+  const auto o6 = static_cast<Eigen::Index>(6 * k);
+  const lines::MooredBodyModel& b = m.models[k];
+  io::Json o = io::Json::object();
+  o["name"] = b.name;
+  const Vec6 off = eq.offset.segment<6>(o6);
+  o["offset_m"] = vec_json(off.head<3>());
+  o["rotation_deg"] = vec_json(rotation_deg(b.rest, eq.poses[k]));   // roll, pitch, yaw from the rest orientation
+  o["rotation_vector_rad"] = vec_json(off.tail<3>());
+  o["position_m"] = vec_json(eq.poses[k].position);
+  o["mass_kg"] = m.mass[k];
+  o["displaced_volume_m3"] = m.displaced_volume[k];
+  if (!m.notes[k].empty()) o["note"] = m.notes[k];
+  const MeanLoads& ml = m.mean_loads[k];
+  io::Json env = io::Json::object();
+  env["wind"] = load_json(ml.wind);
+  env["current_on_members"] = load_json(ml.current);
+  env["wave_drift"] = load_json(ml.drift);
+  env["wave_drift_source"] = ml.drift_source.empty() ? io::Json() : io::Json(ml.drift_source);
+  env["total"] = load_json(ml.total());
+  o["mean_environmental_loads"] = env;
+  io::Json bal = io::Json::object();
+  bal["rest_weight_buoyancy"] = load_json(b.rest_load);
+  bal["hydrostatic"] = load_json(eq.hydro_load.segment<6>(o6));
+  bal["lines"] = load_json(eq.mooring.load.segment<6>(o6));
+  bal["environment"] = load_json(ml.total());
+  bal["applied_force"] = load_json(force.segment<6>(o6));
+  bal["external"] = load_json(eq.external.segment<6>(o6));
+  bal["residual"] = load_json(eq.residual.segment<6>(o6));
+  o["load_balance"] = bal;
+  o["newton_iterations"] = static_cast<double>(eq.iterations);
+  o["load_stages"] = static_cast<double>(eq.load_stages);
   io::Json diag = io::Json::array();
-  for (int i = 0; i < 6; ++i) diag.push_back(k(i, i));
+  for (Eigen::Index i = 0; i < 6; ++i) diag.push_back(eq.mooring.stiffness(o6 + i, o6 + i));
   o["mooring_stiffness_diagonal"] = diag;
   return o;
 }
 
-void write_stiffness_csv(std::ostream& os, const std::vector<MooredBody>& bodies,
-                         const std::vector<BodyEquilibrium>& eqs) {
+void write_stiffness_csv(std::ostream& os, const MooredModel& m, const lines::Equilibrium& eq,
+                         const std::vector<std::string>& names) {
   std::vector<std::string> header{"dof"};
-  for (const MooredBody& b : bodies)
-    for (const char* d : kDof) header.push_back(b.name + "." + d);
+  for (const std::string& n : names)
+    for (const char* d : kDof) header.push_back(n + "." + d);
   io::CsvWriter csv(os, header);
-  const size_t n = bodies.size();
-  for (size_t bi = 0; bi < n; ++bi)
-    for (int i = 0; i < 6; ++i) {
-      std::vector<io::CsvWriter::Cell> row{bodies[bi].name + "." + kDof[i]};
-      for (size_t bj = 0; bj < n; ++bj)
-        for (int j = 0; j < 6; ++j) row.push_back(bi == bj ? eqs[bi].mooring.stiffness(i, j) : 0.0);
-      csv.row(row);
-    }
+  const auto n = static_cast<Eigen::Index>(6 * m.bodies.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::vector<io::CsvWriter::Cell> row{names[static_cast<size_t>(i / 6)] + "." + kDof[i % 6]};
+    for (Eigen::Index j = 0; j < n; ++j) row.push_back(eq.mooring.stiffness(i, j));
+    csv.row(row);
+  }
 }
 
 }  // namespace coral::app

@@ -1,7 +1,8 @@
 #pragma once
 /// Result records of moored-body statics: per line capacity (safety factor against the
-/// minimum breaking load, anchor uplift), per body the equilibrium summary, and the
-/// 6N x 6N mooring stiffness table.
+/// minimum breaking load, anchor uplift), per body the equilibrium summary (offsets, rotations,
+/// load balance with the applied mean environmental loads, stiffness diagonal and its check),
+/// and the 6N x 6N mooring stiffness table.
 #include <ostream>
 #include <vector>
 
@@ -19,13 +20,17 @@ struct LineCapacity {
 };
 LineCapacity line_capacity(const io::LineSpec& spec, const lines::LineModel& m, const lines::StaticSolution& s);
 
-/// Body summary for equilibrium.json: offsets, rotations, force balance, the mooring stiffness
-/// and its check against central finite differences (re-solves the lines 12 times).
-io::Json body_json(MooredBody& b, const BodyEquilibrium& eq);
+/// Largest block-relative deviation of the consistent stiffness from central finite differences
+/// (re-solves the lines 12 M times); per 3x3 block, relative to the block's largest entry.
+double stiffness_check(MooredModel& m, const lines::Equilibrium& eq);
 
-/// stiffness.csv: header `dof,<body>.surge,...`, one row per DOF (6 per body, block diagonal:
-/// lines join a body to fixed points), K = −∂(line load)/∂(pose) in N/m, N/rad, N m/m, N m/rad.
-void write_stiffness_csv(std::ostream& os, const std::vector<MooredBody>& bodies,
-                         const std::vector<BodyEquilibrium>& eqs);
+/// Body summary for equilibrium.json (moored body `slot`).
+io::Json body_json(const MooredModel& m, size_t slot, const lines::Equilibrium& eq, const VecX& force);
+
+/// stiffness.csv: header `dof,<body>.surge,...`, one row per DOF of the moored bodies (6M x 6M; the
+/// off-diagonal blocks couple bodies joined by lines), K = −∂(line load)/∂(pose) in N/m, N/rad,
+/// N m/m, N m/rad.
+void write_stiffness_csv(std::ostream& os, const MooredModel& m, const lines::Equilibrium& eq,
+                         const std::vector<std::string>& names);
 
 }  // namespace coral::app

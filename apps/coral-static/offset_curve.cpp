@@ -31,8 +31,15 @@ double smallest_mbl(const lines::LineModel& m) {
 
 }  // namespace
 
-void write_offset_curve(io::OutputSet& out, MooredBody& body, const Vec6& external, const OffsetCurveOptions& opt,
-                        const std::vector<std::string>& line_names) {
+void write_offset_curve(io::OutputSet& out, MooredModel& model, size_t slot, const VecX& external,
+                        const OffsetCurveOptions& opt, const std::vector<std::string>& all_names) {
+  std::vector<size_t> mine;  // network lines with an end on the body
+  std::vector<std::string> line_names;
+  for (size_t i = 0; i < model.network->size(); ++i)
+    if (end_on_body(model, i, static_cast<int>(slot)) >= 0) {
+      mine.push_back(i);
+      line_names.push_back(all_names[i]);
+    }
   std::vector<std::string> header{"force_N",  "offset_m", "surge_m",  "sway_m",  "heave_m",
                                   "set_down_m", "roll_deg", "pitch_deg", "yaw_deg"};
   for (const std::string& n : line_names) header.push_back("tension_" + n + "_N");
@@ -40,45 +47,29 @@ void write_offset_curve(io::OutputSet& out, MooredBody& body, const Vec6& extern
   io::CsvWriter csv(out.open("offset_curve.csv"), header);
   const double a = opt.direction_deg * kDegToRad;
   const Vec3 dir(std::cos(a), std::sin(a), 0.0);
+  const auto o6 = static_cast<Eigen::Index>(6 * slot);
   std::vector<double> force, offset, setdown, pitch;
   std::vector<std::vector<double>> tension(line_names.size());
-  BodyEquilibrium prev;
+  lines::Equilibrium prev;
   for (int k = 0; k <= opt.steps; ++k) {
     const double f = opt.max_force * k / opt.steps;
-    Vec6 load = external;
-    load.head<3>() += f * dir;
-    BodyEquilibrium eq;
-    if (k == 0) {
-      eq = solve_body_equilibrium(body, load);
-    } else {
-      // Continuation from the previous point; the increment is halved when Newton fails.
-      double f_done = opt.max_force * (k - 1) / opt.steps, df = f - f_done;
-      while (f_done < f) {
-        const double ft = std::min(f, f_done + df);
-        Vec6 lt = external;
-        lt.head<3>() += ft * dir;
-        try {
-          eq = solve_body_equilibrium(body, lt, &prev);
-          prev = eq;
-          f_done = ft;
-        } catch (const NumericalError&) {
-          df *= 0.5;
-          if (df < 1e-6 * opt.max_force) throw;
-        }
-      }
-    }
-    const Vec3 d = eq.offset.head<3>();
-    const Vec3 rpy = rotation_deg(body, eq.pose);
+    VecX load = external;
+    load.segment<3>(o6) += f * dir;
+    // continuation from the previous point (the solver steps the load change when Newton fails)
+    const lines::Equilibrium eq = solve_moored(model, load, k == 0 ? nullptr : &prev);
+    const Vec3 d = eq.offset.segment<3>(o6);
+    const Vec3 rpy = rotation_deg(model.models[slot].rest, eq.poses[slot]);
     // pitch about the axis normal to the force direction (positive: top leans along the force)
     const double tilt = rpy.y() * std::cos(a) - rpy.x() * std::sin(a);
     std::vector<io::CsvWriter::Cell> row{f, d.dot(dir), d.x(), d.y(), d.z(), -d.z(), rpy.x(), rpy.y(), rpy.z()};
     std::vector<io::CsvWriter::Cell> sf;
-    for (size_t i = 0; i < eq.mooring.lines.size(); ++i) {
-      const lines::LineModel& m = body.mooring.line(i).model;
+    for (size_t j = 0; j < mine.size(); ++j) {
+      const size_t i = mine[j];
+      const lines::LineModel& m = model.network->line(i).model;
       const lines::StaticSolution& s = eq.mooring.lines[i].solution;
-      const double t = (body.mooring.line(i).body_end == 0 ? s.end_a : s.end_b).tension;
+      const double t = (end_on_body(model, i, static_cast<int>(slot)) == 0 ? s.end_a : s.end_b).tension;
       row.push_back(t);
-      tension[i].push_back(t);
+      tension[j].push_back(t);
       const double mbl = smallest_mbl(m);
       sf.push_back(mbl > 0.0 ? io::CsvWriter::Cell(mbl / max_tension(m, s)) : io::CsvWriter::Cell(std::string()));
     }
@@ -90,10 +81,10 @@ void write_offset_curve(io::OutputSet& out, MooredBody& body, const Vec6& extern
     pitch.push_back(tilt);
     prev = eq;
   }
-  log::info("offset curve of body '" + body.name + "': " + format_number(offset.back(), 4) + " m at " +
+  log::info("offset curve of body '" + model.models[slot].name + "': " + format_number(offset.back(), 4) + " m at " +
             format_number(opt.max_force, 4) + " N");
   report::Panel panel;
-  panel.title = "Offset curve of " + body.name + ", force towards " + format_number(opt.direction_deg, 4) + " deg";
+  panel.title = "Offset curve of " + model.models[slot].name + ", force towards " + format_number(opt.direction_deg, 4) + " deg";
   panel.rows = 2;
   panel.cols = 2;
   auto fig = [](std::string title, std::string ylabel) {

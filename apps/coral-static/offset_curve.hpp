@@ -19,7 +19,9 @@ struct OffsetCurveOptions {
 /// displacement along the direction), surge_m, sway_m, heave_m, set_down_m (= −heave), roll_deg,
 /// pitch_deg, yaw_deg, then tension_<line>_N (body end) and safety_factor_<line> (MBL / max tension;
 /// empty when no MBL) for each line. Continuation from the previous step.
-void write_offset_curve(io::OutputSet& out, MooredBody& body, const Vec6& external, const OffsetCurveOptions& opt,
-                        const std::vector<std::string>& line_names);
+/// `slot`: the moored body loaded; `external`: the 6M steady load the force is added to; the lines
+/// reported are those with an end on the body (`line_names` per network line).
+void write_offset_curve(io::OutputSet& out, MooredModel& model, size_t slot, const VecX& external,
+                        const OffsetCurveOptions& opt, const std::vector<std::string>& line_names);
 
 }  // namespace coral::app

@@ -10,6 +10,7 @@
 #include "coral/io/output_set.hpp"
 #include "coral/lines/line_statics.hpp"
 #include "offset_curve.hpp"
+#include "common/frequency_model.hpp"
 #include "common/line_model_build.hpp"
 
 namespace coral::app {
@@ -70,27 +71,39 @@ void run_static(const CommonOptions& common, const StaticRunOptions& opt) {
   if (c.lines.empty())
     throw ConfigError("coral-static: the case defines no lines (section `lines`)");
   // Moored bodies first: their equilibrium gives the shapes of the lines they carry.
-  std::vector<MooredBody> bodies;
-  std::vector<BodyEquilibrium> eqs;
-  std::vector<int> line_owner(c.lines.size(), -1), line_slot(c.lines.size(), -1);
-  size_t loaded = 0;
+  MooredModel mm;
+  lines::Equilibrium eq;
+  std::vector<int> line_slot(c.lines.size(), -1);  // network line of each case line
+  std::vector<std::string> net_names, body_names;
+  int loaded = 0;
+  VecX force;
   if (opt.moored) {
-    bodies = build_moored_bodies(c, opt.sea_state, opt.remove_line);
-    if (bodies.empty()) throw ConfigError("coral-static --moored: no line ends on a body");
-    if (!opt.body.empty()) {
-      auto it = std::find_if(bodies.begin(), bodies.end(), [&](const MooredBody& b) { return b.name == opt.body; });
-      if (it == bodies.end()) throw InputError({"--body", 0, ""}, "no moored body named '" + opt.body + "'");
-      loaded = static_cast<size_t>(it - bodies.begin());
+    const FrequencyModel fm = build_frequency_model(c);
+    mm = build_moored_model(c, fm, opt.sea_state, opt.remove_line);
+    if (mm.bodies.empty()) throw ConfigError("coral-static --moored: no line ends on a body");
+    for (int b : mm.bodies) {
+      const io::BodySpec& bs = c.bodies[static_cast<size_t>(b)];
+      body_names.push_back(bs.name);
+      if (bs.linear_stiffness != Mat6::Zero())
+        log::warning("body '" + bs.name + "' carries lines and a linear_stiffness: both restore it in the statics "
+                     "(is the linear_stiffness an equivalent of the same mooring?)");
     }
-    for (size_t k = 0; k < bodies.size(); ++k) {
-      for (size_t j = 0; j < bodies[k].case_lines.size(); ++j) {
-        line_owner[bodies[k].case_lines[j]] = static_cast<int>(k);
-        line_slot[bodies[k].case_lines[j]] = static_cast<int>(j);
-      }
-      eqs.push_back(solve_body_equilibrium(bodies[k], k == loaded ? opt.force : Vec6::Zero()));
-      log::info("body '" + bodies[k].name + "': equilibrium in " + std::to_string(eqs.back().iterations) +
-                " Newton iterations, offset [" + std::to_string(eqs.back().offset[0]) + ", " +
-                std::to_string(eqs.back().offset[1]) + ", " + std::to_string(eqs.back().offset[2]) + "] m");
+    if (!opt.body.empty()) {
+      loaded = mm.slot(c.body_index(opt.body));
+      if (loaded < 0) throw InputError({"--body", 0, ""}, "no moored body named '" + opt.body + "'");
+    }
+    for (size_t j = 0; j < mm.case_lines.size(); ++j) {
+      line_slot[mm.case_lines[j]] = static_cast<int>(j);
+      net_names.push_back(c.lines[mm.case_lines[j]].name);
+    }
+    force = VecX::Zero(static_cast<Eigen::Index>(6 * mm.bodies.size()));
+    force.segment<6>(6 * loaded) = opt.force;
+    eq = solve_moored(mm, mm.environmental_load() + force);
+    for (size_t k = 0; k < mm.bodies.size(); ++k) {
+      const Vec6 off = eq.offset.segment<6>(6 * static_cast<Eigen::Index>(k));
+      log::info("body '" + body_names[k] + "': equilibrium in " + std::to_string(eq.iterations) +
+                " Newton iterations, offset [" + std::to_string(off[0]) + ", " + std::to_string(off[1]) + ", " +
+                std::to_string(off[2]) + "] m");
     }
   } else if (!opt.remove_line.empty() || opt.offset_curve || opt.force != Vec6::Zero()) {
     throw ConfigError("coral-static: --force, --remove-line and --offset-direction need --moored");
@@ -108,11 +121,12 @@ void run_static(const CommonOptions& common, const StaticRunOptions& opt) {
     if (c.lines[i].name == opt.remove_line) continue;
     lines::LineModel m;
     lines::StaticSolution s;
-    if (line_owner[i] >= 0) {
-      const size_t k = static_cast<size_t>(line_owner[i]), j = static_cast<size_t>(line_slot[i]);
-      m = bodies[k].mooring.line(j).model;
-      (bodies[k].mooring.line(j).body_end == 0 ? m.end_a : m.end_b).position = eqs[k].mooring.lines[j].attachment;
-      s = eqs[k].mooring.lines[j].solution;
+    if (line_slot[i] >= 0) {
+      const size_t j = static_cast<size_t>(line_slot[i]);
+      m = mm.network->line(j).model;
+      m.end_a.position = eq.mooring.lines[j].position[0];
+      m.end_b.position = eq.mooring.lines[j].position[1];
+      s = eq.mooring.lines[j].solution;
     } else {
       m = build_line_model(c, i, opt.sea_state);
       if (common.progress) log::info("line '" + m.name + "': " + std::to_string(m.element_count()) + " elements");
@@ -127,15 +141,20 @@ void run_static(const CommonOptions& common, const StaticRunOptions& opt) {
   }
   summary["lines"] = jl;
   if (opt.moored) {
+    io::Json chk = io::Json::object();
+    chk["max_relative_deviation"] = stiffness_check(mm, eq);
+    chk["method"] = "central differences of all moored bodies' loads, 1 mm and 1e-5 rad";
     io::Json jb = io::Json::array();
-    for (size_t k = 0; k < bodies.size(); ++k) jb.push_back(body_json(bodies[k], eqs[k]));
-    summary["bodies"] = jb;
-    write_stiffness_csv(out.open("stiffness.csv"), bodies, eqs);
-    if (opt.offset_curve) {
-      std::vector<std::string> names;
-      for (size_t j : bodies[loaded].case_lines) names.push_back(c.lines[j].name);
-      write_offset_curve(out, bodies[loaded], opt.force, {opt.offset_direction_deg, opt.max_force, opt.steps}, names);
+    for (size_t k = 0; k < mm.bodies.size(); ++k) {
+      io::Json b = body_json(mm, k, eq, force);
+      b["stiffness_check"] = chk;
+      jb.push_back(b);
     }
+    summary["bodies"] = jb;
+    write_stiffness_csv(out.open("stiffness.csv"), mm, eq, body_names);
+    if (opt.offset_curve)
+      write_offset_curve(out, mm, static_cast<size_t>(loaded), mm.environmental_load() + force,
+                         {opt.offset_direction_deg, opt.max_force, opt.steps}, net_names);
   }
   out.open("equilibrium.json") << summary.dump(2) << "\n";
   out.commit();

@@ -38,7 +38,12 @@ FrequencyAnalysisSpec parse_frequency_analysis(const CaseNode& n) {
   f.where = n.where();
   if (!n.defined()) return f;
   f.defined = true;
-  n.allow_keys({"omega", "periods", "headings_deg", "drag_linearisation"});
+  n.allow_keys({"omega", "periods", "headings_deg", "drag_linearisation", "mooring"});
+  if (n["mooring"].defined()) {  // linearised mooring of coral-rao (lines | matrix | none | auto)
+    f.mooring = n["mooring"].str();
+    if (f.mooring != "auto" && f.mooring != "lines" && f.mooring != "matrix" && f.mooring != "none")
+      n["mooring"].fail("'" + f.mooring + "' is not one of: auto lines matrix none");
+  }
   if (n["omega"].defined() == n["periods"].defined())
     n.fail("give exactly one of omega (rad/s) or periods (s)");
   if (n["omega"].defined()) {

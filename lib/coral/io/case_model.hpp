@@ -132,6 +132,8 @@ struct FrequencyAnalysisSpec {
   std::vector<double> headings_deg{0.0};
   double drag_tolerance = 1e-3;        ///< relative change of linearised damping
   int drag_max_iterations = 50;
+  /// Mooring stiffness of coral-rao: auto | lines | matrix | none (doc/drafts/lines-statics-extras.md).
+  std::string mooring = "auto";
   bool defined = false;
   SourceLocation where;
 };
