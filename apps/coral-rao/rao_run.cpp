@@ -13,6 +13,7 @@
 #include "coral/io/json.hpp"
 #include "coral/io/output_set.hpp"
 #include "common/frequency_model.hpp"
+#include "rao_mooring.hpp"
 #include "rao_summary.hpp"
 #include "rao_plots.hpp"
 
@@ -69,7 +70,8 @@ void write_response_csv(io::OutputSet& out, const std::vector<SeaResult>& seas,
 }  // namespace
 
 void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
-  const io::Case c = io::read_case(common.case_file, common.overrides);
+  io::Case c = io::read_case(common.case_file, common.overrides);
+  const RaoMooring mooring = apply_mooring(c, opt.mooring, opt.mooring_sea_state);
   for (const auto& s : c.unparsed_sections)
     log::info("note: section '" + s + "' is not used by coral-rao (mooring enters as linear_stiffness)");
   if (!c.frequency.defined)
@@ -128,6 +130,7 @@ void run_rao(const CommonOptions& common, const RaoRunOptions& opt) {
   write_natural_periods(out, modes, sys);
   write_response_csv(out, seas, channels);
   io::Json summary = rao_summary(c, common, model, modes, seas, channels, opt.duration);
+  summary["mooring"] = mooring.json;
   out.open("summary.json") << summary.dump(2);
   if (opt.plots) progress("writing plots ...");
   if (opt.plots) write_rao_plots(out, sets, seas, c.frequency.omega, c.frequency.headings_deg, channels, modes, sys);
