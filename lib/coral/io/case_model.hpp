@@ -11,10 +11,10 @@
 
 #include "coral/core/error.hpp"
 #include "coral/core/types.hpp"
-#include "coral/io/case_decay.hpp"
 #include "coral/io/case_lines.hpp"
-#include "coral/io/case_loads.hpp"
 #include "coral/io/case_connectors.hpp"
+#include "coral/io/case_decay.hpp"
+#include "coral/io/case_loads.hpp"
 #include "coral/io/case_sim.hpp"
 
 namespace coral::io {
