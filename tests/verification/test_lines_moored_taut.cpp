@@ -115,7 +115,9 @@ TEST(LinesMooredTaut, OffsetCurveToNearTautConverges) {
     EXPECT_LT(eq.residual.cwiseAbs().maxCoeff(), 0.1) << "F = " << f[0] << " N: force balance [N, N m] (3e-8 of the 3 MN force scale)";
     EXPECT_GT(eq.offset[0], last_offset) << "offset grows with the force";
     last_offset = eq.offset[0];
-    if (k == steps) EXPECT_GT(chord / 170.0, 0.99) << "the weather chains are near their taut limit";
+    if (k == steps) {
+      EXPECT_GT(chord / 170.0, 0.99) << "the weather chains are near their taut limit";
+    }
     prev = eq;
   }
   // the same end point from rest in one call (the solver's own load continuation)
