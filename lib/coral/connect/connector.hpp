@@ -49,6 +49,10 @@ class Connector {
   /// breakage and other events. Returns true when the connector changed regime (the caller may
   /// then re-solve the step).
   virtual bool commit(double /*t*/, const NodeState& /*a*/, const NodeState& /*b*/) { return false; }
+  /// Re-measures the unstrained geometry (rest offset and relative orientation) from node states,
+  /// e.g. at the static equilibrium. Default: nothing — connectors whose rest geometry is fixed at
+  /// construction (keel guide: offsets from the guide point; lifting line: absolute distance; beams).
+  virtual void set_rest(const NodeState& /*a*/, const NodeState& /*b*/) {}
   /// Output channels and their values at the last commit (same order).
   virtual std::vector<ConnectorChannel> channels() const { return {}; }
   virtual void channel_values(double* /*out*/) const {}

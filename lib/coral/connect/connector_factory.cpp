@@ -74,13 +74,7 @@ FrictionLaw friction_law(const io::ConnectorSpec& s) {
 void set_rest(ConnectorInstance& inst, const NodeState& a, const NodeState& b) {
   inst.rest_a = a;
   inst.rest_b = b;
-  Connector* c = inst.connector.get();
-  if (auto* p = dynamic_cast<SpringDamper6*>(c)) p->set_rest(a, b);
-  if (auto* p = dynamic_cast<ContactSpring*>(c)) p->set_rest(a, b);
-  if (auto* p = dynamic_cast<FrictionElement*>(c)) p->set_rest(a, b);
-  if (auto* p = dynamic_cast<Tensioner*>(c)) p->set_rest(a, b);
-  // KeelGuide: offsets are measured from the guide point itself; LiftingLine: absolute distance;
-  // BeamConnector: fixed at construction (rebuild it to change the rest geometry).
+  inst.connector->set_rest(a, b);  // keel guides, lifting lines and beams keep their construction geometry
 }
 
 std::vector<ConnectorInstance> make_connectors(const io::Case& c) {

@@ -32,7 +32,7 @@ class ContactSpring final : public Connector {
  public:
   /// normal: contact normal in node A's frame (pointing towards B).
   ContactSpring(std::string name, ContactLaw law, const Vec3& normal);
-  void set_rest(const NodeState& a, const NodeState& b) { frame_.set_rest(a, b); }
+  void set_rest(const NodeState& a, const NodeState& b) override { frame_.set_rest(a, b); }
   const std::string& name() const override { return name_; }
   void evaluate(double t, const NodeState& a, const NodeState& b, ConnectorLoad& load) const override;
   bool commit(double t, const NodeState& a, const NodeState& b) override;

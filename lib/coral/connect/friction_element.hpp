@@ -13,7 +13,7 @@ namespace coral::connect {
 class FrictionElement final : public Connector {
  public:
   FrictionElement(std::string name, const Vec3& axis, double normal_force, FrictionLaw law);
-  void set_rest(const NodeState& a, const NodeState& b) { frame_.set_rest(a, b); }
+  void set_rest(const NodeState& a, const NodeState& b) override { frame_.set_rest(a, b); }
   const std::string& name() const override { return name_; }
   void evaluate(double t, const NodeState& a, const NodeState& b, ConnectorLoad& load) const override;
   bool commit(double t, const NodeState& a, const NodeState& b) override;

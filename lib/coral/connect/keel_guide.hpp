@@ -26,7 +26,9 @@ struct KeelGuideParams {
 class KeelGuide final : public Connector {
  public:
   KeelGuide(std::string name, const KeelGuideParams& p, const Vec3& axis);
-  void set_rest(const NodeState& a, const NodeState& b) { frame_.set_rest(a, b); }
+  /// Re-measures the guide frame from node states (explicit use only: the generic set_rest keeps the
+  /// offsets measured from the guide point, as the factory requires).
+  void measure_rest(const NodeState& a, const NodeState& b) { frame_.set_rest(a, b); }
   const std::string& name() const override { return name_; }
   void evaluate(double t, const NodeState& a, const NodeState& b, ConnectorLoad& load) const override;
   bool commit(double t, const NodeState& a, const NodeState& b) override;

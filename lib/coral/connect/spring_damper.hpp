@@ -22,7 +22,7 @@ class SpringDamper6 final : public Connector {
   SpringDamper6(std::string name, const Vec6& stiffness, const Vec6& damping, const Mat3& axes = Mat3::Identity(),
                 const Vec6& preload = Vec6::Zero());
   /// The spring is unstrained (apart from the preload) in this configuration.
-  void set_rest(const NodeState& a, const NodeState& b) { frame_.set_rest(a, b); }
+  void set_rest(const NodeState& a, const NodeState& b) override { frame_.set_rest(a, b); }
 
   const std::string& name() const override { return name_; }
   void evaluate(double t, const NodeState& a, const NodeState& b, ConnectorLoad& load) const override;

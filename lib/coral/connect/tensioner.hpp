@@ -44,7 +44,7 @@ class Tensioner final : public Connector {
  public:
   /// axis: tensioner axis in node A's frame (up-stroke direction).
   Tensioner(std::string name, const TensionerParams& p, const Vec3& axis);
-  void set_rest(const NodeState& a, const NodeState& b) { frame_.set_rest(a, b); }
+  void set_rest(const NodeState& a, const NodeState& b) override { frame_.set_rest(a, b); }
   const std::string& name() const override { return name_; }
   void evaluate(double t, const NodeState& a, const NodeState& b, ConnectorLoad& load) const override;
   bool commit(double t, const NodeState& a, const NodeState& b) override;

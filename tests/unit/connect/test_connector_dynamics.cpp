@@ -144,7 +144,7 @@ GuideRun guided_hull(FrictionLaw::Mode mode) {
   p.friction.stick_damping = 2.0 * 0.3 * std::sqrt(1e8 * mr);
   KeelGuide guide("keel", p, Vec3::UnitZ());
   NodeState r0;
-  guide.set_rest(r0, r0);
+  guide.measure_rest(r0, r0);
   tu::PointMassSystem s;
   s.mass = {M, mr};
   s.spring = {Vec3(Kh, Kh, Kh), Vec3(kr, kr, kr)};

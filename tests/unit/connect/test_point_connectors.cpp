@@ -42,10 +42,8 @@ void expect_tangents(const Connector& c, const NodeState& a, const NodeState& b,
 
 void zero_rest(Connector& c) {
   NodeState a, b;
-  if (auto* f = dynamic_cast<ContactSpring*>(&c)) f->set_rest(a, b);
-  if (auto* f = dynamic_cast<FrictionElement*>(&c)) f->set_rest(a, b);
-  if (auto* f = dynamic_cast<Tensioner*>(&c)) f->set_rest(a, b);
-  if (auto* f = dynamic_cast<KeelGuide*>(&c)) f->set_rest(a, b);
+  c.set_rest(a, b);
+  if (auto* f = dynamic_cast<KeelGuide*>(&c)) f->measure_rest(a, b);
 }
 
 }  // namespace
