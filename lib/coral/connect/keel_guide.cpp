@@ -43,11 +43,7 @@ double KeelGuide::local(const RelativeState& s, Vec6& g, Mat6& K, Mat6& C) const
 }
 
 void KeelGuide::evaluate(double /*t*/, const NodeState& a, const NodeState& b, ConnectorLoad& load) const {
-  const RelativeState s = frame_.state(a, b);
-  Vec6 g;
-  Mat6 K, C;
-  local(s, g, K, C);
-  frame_.assemble(s, g, K, C, load);
+  frame_.evaluate(a, b, load, [this](const RelativeState& s, Vec6& g, Mat6& K, Mat6& C) { local(s, g, K, C); });
 }
 
 bool KeelGuide::commit(double /*t*/, const NodeState& a, const NodeState& b) {

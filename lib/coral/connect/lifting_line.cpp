@@ -35,11 +35,7 @@ double LiftingLine::local(double t, const RelativeState& s, Vec6& g, Mat6& K, Ma
 }
 
 void LiftingLine::evaluate(double t, const NodeState& a, const NodeState& b, ConnectorLoad& load) const {
-  const RelativeState s = frame_.state(a, b);
-  Vec6 g;
-  Mat6 K, C;
-  local(t, s, g, K, C);
-  frame_.assemble(s, g, K, C, load);
+  frame_.evaluate(a, b, load, [this, t](const RelativeState& s, Vec6& g, Mat6& K, Mat6& C) { local(t, s, g, K, C); });
 }
 
 bool LiftingLine::commit(double t, const NodeState& a, const NodeState& b) {

@@ -54,6 +54,16 @@ struct RelativeFrame {
   RelativeState state(const NodeState& a, const NodeState& b) const;
   /// Fills load.force/stiffness/damping from the local load g = (f, m) and its local Jacobians.
   void assemble(const RelativeState& s, const Vec6& g, const Mat6& Kl, const Mat6& Cl, ConnectorLoad& load) const;
+  /// The whole evaluation of a connector defined by a local law: relative state, then
+  /// local_law(s, g, K, C) (fills the local load and its Jacobians), then assemble().
+  template <class LocalLaw>
+  void evaluate(const NodeState& a, const NodeState& b, ConnectorLoad& load, LocalLaw&& local_law) const {
+    const RelativeState s = state(a, b);
+    Vec6 g;
+    Mat6 K, C;
+    local_law(s, g, K, C);
+    assemble(s, g, K, C, load);
+  }
 };
 
 /// Regularised sign: s(v) = v / sqrt(v² + ε²) and its derivative ds/dv (ε > 0) [-], [1/unit of v].
