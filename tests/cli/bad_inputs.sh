@@ -9,14 +9,10 @@
 # The first expect line must hold "<file>:<line>:" (the case or the WAMIT file).
 # A valid case (tests/data/cases/ok_buoy.yaml) is run first as a positive control.
 # Environment (set by CTest): CORAL_BIN, CORAL_SOURCE_DIR, CORAL_SHARED_DATA.
-set -u
+source "$(dirname "$0")/../support/cli_lib.sh"
 
-bin="${CORAL_BIN:?CORAL_BIN must name the folder of the built tools}"
-src="${CORAL_SOURCE_DIR:?CORAL_SOURCE_DIR must name the project root}"
 rao="$bin/coral-rao"
 cases="$src/tests/data/cases"
-tmp="$(mktemp -d "${TMPDIR:-/tmp}/coral_bad_inputs.XXXXXX")"
-trap 'rm -rf "$tmp"' EXIT
 
 [ -x "$rao" ] || { echo "FAIL: $rao is not built"; exit 1; }
 

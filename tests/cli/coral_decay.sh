@@ -7,13 +7,8 @@
 #     0.5 % (trapezoidal rule at 200 steps per period: period error ~ (w dt)^2/12 = 8e-5), and the
 #     coral-rao natural periods reported alongside within 0.5 %;
 #  3. bad input: a rotation given as displacement, an unknown body: exit 1 naming the key, no results.
-set -u
-bin="${CORAL_BIN:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-decay"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_decay.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 near() {  # near <actual> <expected> <relative tolerance>
   awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d <= t) }'
 }

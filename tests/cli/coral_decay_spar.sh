@@ -9,14 +9,8 @@
 #     check of coral_decay.sh agrees to 0.01 %, so the decay analysis itself is not the cause);
 # damping ratios: positive and below 5 % (drag only; measured 0.3 % yaw ... 1.9 % surge), surge = sway
 # and roll = pitch (the hull is symmetric) to 1e-6.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-decay"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_decay_spar.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d <= t) }'; }
 col() { awk -F, -v k="$2" -v c="$3" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) n = i; next } $2 == k { print $n; exit }' "$1"; }
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }

@@ -1,16 +1,7 @@
 #!/usr/bin/env bash
 # coral-env on templates/env_storm.yaml: output files, headers, summary numbers, reproducibility,
 # and the errors for a case without analysis.time and a time step that does not divide the duration.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh"
 case_file="$src/templates/env_storm.yaml"
 "$bin/coral-env" "$case_file" -o "$tmp/a" -q > "$tmp/a.log" 2>&1
 rc=$?

@@ -3,17 +3,8 @@
 # number of the WAMIT files with the committed ones (relative 1e-5); the generated spar database
 # passes coral-irf's Kramers-Kronig check; bad geometry (column above the water, overlapping members,
 # zero diameter) exits 1 with file:line: key and leaves no result.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 hydro="$bin/coral-hydro"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
-}
 [ -x "$hydro" ] || { echo "FAIL: $hydro is not built"; exit 1; }
 "$hydro" --help > "$tmp/help" 2>&1
 check "--help exits 0 and lists --omega-top" grep -q -- "--omega-top" "$tmp/help"

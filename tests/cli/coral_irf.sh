@@ -1,17 +1,8 @@
 #!/usr/bin/env bash
 # coral-irf on the barge template: exit code, output files, irf.csv header and numbers, summary
 # keys, state-space export readable; bad options exit 1 and leave no complete-looking result.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 irf="$bin/coral-irf"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
-}
 [ -x "$irf" ] || { echo "FAIL: $irf is not built"; exit 1; }
 "$irf" --help > "$tmp/help" 2>&1
 check "--help exits 0 and lists --tail" grep -q -- "--tail" "$tmp/help"

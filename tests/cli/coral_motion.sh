@@ -2,19 +2,12 @@
 # coral-motion on the MoorDyn chain template: (1) fairlead held still (zero harmonic amplitude) keeps the
 # static tension; (2) MoorDyn's ZZP1_A1 heave record: exit 0, all outputs, top-tension peak-to-peak over
 # t in [0, 20] s within 15 % of the reference history's (476.6 kN); (3) bad --motion: exit 1, no outputs.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 data="${CORAL_SHARED_DATA:?}"
 tool="$bin/coral-motion"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_motion.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
 case="$src/templates/moordyn_chain_static.yaml"
 num() { grep -o "\"$1\": *[-0-9.e+]*" "$2" | head -1 | awk -F: '{print $2}'; }
-within() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d < r) }'; }
 
 "$tool" "$case" -o "$tmp/still" --motion harmonic:0,0,10 --duration 60 --dt 0.5 -q > "$tmp/still.log" 2>&1
 rc=$?

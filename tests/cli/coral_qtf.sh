@@ -1,17 +1,8 @@
 #!/usr/bin/env bash
 # coral-qtf on the UMaine template (full .12d/.12s only), the Newman path on a prefix with only the
 # hemisphere .8/.9 files, and bad inputs (dt not dividing the duration, unknown options).
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 data="${CORAL_SHARED_DATA:?}"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
-}
 json() {  # json <file> <python expression on j>
   python3 -c "import json,sys; j=json.load(open('$1')); sys.exit(0 if ($2) else 1)"
 }

@@ -4,14 +4,8 @@
 # the surge natural period equals (1e-6 relative) the one of a run with mooring: matrix and the
 # stiffness.csv of coral-static --moored given as linear_stiffness; --mooring none (free floating)
 # has no finite surge period; a bad --mooring value is exit 1; an unknown case value is exit 1.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 case_file="$src/templates/moored_buoy_rao.yaml"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_rao_mooring.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 for t in coral-rao coral-static; do [ -x "$bin/$t" ] || { echo "FAIL: $bin/$t is not built"; exit 1; }; done
 
 "$bin/coral-rao" "$case_file" --no-plots -o "$tmp/lines" -q > "$tmp/lines.log" 2>&1

@@ -10,14 +10,8 @@
 #  - an interrupted study (SIGINT) keeps its finished variants and a second run does only the rest;
 #  - with chromium installed: headless render, every <img> loaded (data-broken-images="0"),
 #    screenshot written. Without chromium this part prints SKIP (install: apt-get install chromium).
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-report"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_report.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
 [ -x "$bin/coral-rao" ] || { echo "FAIL: $bin/coral-rao is not built"; exit 1; }
 

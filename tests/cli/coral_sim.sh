@@ -1,16 +1,7 @@
 #!/usr/bin/env bash
 # coral-sim: the template runs and writes every output; a restart from a checkpoint reproduces an
 # uninterrupted run bit for bit; a divergence stops with exit code 2 and keeps the partial series.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; else echo "ok: $what"; fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh"
 
 # 1. template with lines
 out="$tmp/buoy"

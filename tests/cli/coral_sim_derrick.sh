@@ -4,16 +4,7 @@
 # footing reactions at every output step (Newton's law of the body; the substructure entry carries
 # the derrick, so its own footings carry both), the breakdown adds up, the coupled acceleration
 # does not exceed the "API revised" sum, and every pretension x friction pair has a check.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; else echo "ok: $what"; fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh"
 out="$tmp/derrick"
 "$bin/coral-sim" "$src/templates/tlp_derrick.yaml" -o "$out" -q --set analysis.time.duration=15 > "$tmp/run.log" 2>&1
 rc=$?

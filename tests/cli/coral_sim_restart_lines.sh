@@ -4,17 +4,7 @@
 #  1. stopped half-way (duration 24 s, past the 20 s ramp; final checkpoint) and continued with --restart to 40 s;
 #  2. killed (SIGKILL) after its first interval checkpoint and continued with --restart;
 # both must give timeseries.csv and statistics.csv byte-identical to the uninterrupted 40 s run.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
-tmp=$(mktemp -d)
-pid=""
-trap '[ -n "$pid" ] && kill -9 "$pid" 2>/dev/null; rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; else echo "ok: $what"; fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh"
 case="$src/templates/sim_moored_buoy.yaml"
 common=(--no-plots --set analysis.simulation.checkpoint_interval=2)
 
@@ -38,7 +28,7 @@ check "stopped + restarted statistics.csv identical" cmp -s "$tmp/full/statistic
 
 # 2. killed after its first checkpoint (a long run, so that it is still running), then continued to 40 s
 "$bin/coral-sim" "$case" -o "$tmp/kill" -q "${common[@]}" --set analysis.time.duration=3600 > "$tmp/kill.log" 2>&1 &
-pid=$!
+pid=$!; cli_pids+=("$pid")
 for _ in $(seq 1 1200); do
   [ -e "$tmp/kill/checkpoint.bin" ] && break
   kill -0 "$pid" 2>/dev/null || break
@@ -46,7 +36,7 @@ for _ in $(seq 1 1200); do
 done
 kill -9 "$pid" 2>/dev/null
 wait "$pid" 2>/dev/null
-pid=""
+
 check "killed run left a checkpoint" test -s "$tmp/kill/checkpoint.bin"
 check "killed run left no complete-looking timeseries.csv" test ! -e "$tmp/kill/timeseries.csv"
 "$bin/coral-sim" "$case" -o "$tmp/kill" "${common[@]}" --set analysis.time.duration=40 \

@@ -2,14 +2,8 @@
 # coral-static on the MoorDyn chain template: exit 0, both result files, fairlead and
 # anchor tensions within 1 % of MoorDyn's reference (2065.4 kN, 1402.2 kN); a line that
 # is too short fails with exit code 1 naming the line and leaves no result file.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-static"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_static.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
 
 "$tool" "$src/templates/moordyn_chain_static.yaml" -o "$tmp/ok" -q > "$tmp/ok.log" 2>&1
@@ -19,7 +13,6 @@ check "equilibrium.json exists" test -s "$tmp/ok/equilibrium.json"
 check "line_shapes.csv header" grep -qx 'line,s_m,x_m,y_m,z_m,tension_N,wall_tension_N' <(head -1 "$tmp/ok/line_shapes.csv")
 # tension_N values in order of appearance: end_a, end_b (then tension_at entries)
 mapfile -t t < <(grep -o '"tension_N": *[-0-9.e+]*' "$tmp/ok/equilibrium.json" | awk -F: '{print $2}')
-within() { awk -v a="$1" -v b="$2" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d < 0.01) }'; }
 check "anchor tension ${t[0]:-?} N within 1 % of 1402.2 kN" within "${t[0]:-0}" 1402200
 check "fairlead tension ${t[1]:-?} N within 1 % of 2065.4 kN" within "${t[1]:-0}" 2065400
 

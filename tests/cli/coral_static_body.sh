@@ -3,15 +3,9 @@
 # the consistent-tangent check against finite differences below 0.1 %, the load-balance residual
 # below 1 N, an offset curve with 7 points whose offset grows with the force, and a damaged run
 # with one line removed (2 lines left, condition named); options that need --moored fail with exit 1.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-static"
 case_file="$src/templates/moored_buoy.yaml"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_static_body.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
 
 "$tool" "$case_file" --moored --offset-direction 0 --max-force 6e4 --steps 6 -o "$tmp/int" -q > "$tmp/int.log" 2>&1

@@ -3,14 +3,8 @@
 # equilibrium.json holds the applied mean loads per body (wind force = ½ ρ_air cs ch A V10² =
 # 0.5 * 1.225 * 0.8 * 18 * 20² = 3528 N along +x within 1e-6), current drag on the hull > 0 along +x,
 # the load balance closes (< 1 N) and the body drifts downstream (+x) further than in calm water.
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
+source "$(dirname "$0")/../support/cli_lib.sh"
 case_file="$src/templates/moored_buoy_rao.yaml"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_static_env.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { local what=$1; shift; if ! "$@"; then echo "FAIL: $what"; fail=1; fi; }
 tool="$bin/coral-static"
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
 "$tool" "$case_file" --moored --sea-state storm -o "$tmp/storm" -q > "$tmp/storm.log" 2>&1

@@ -2,13 +2,9 @@
 # coral-rao usage: --help (exit 0, lists -o and --set), missing case file,
 # unknown option, nonexistent case file, unknown --set path (all exit 1).
 # Environment (set by CTest): CORAL_BIN, CORAL_SOURCE_DIR.
-set -u
+source "$(dirname "$0")/../support/cli_lib.sh"
 
-bin="${CORAL_BIN:?CORAL_BIN must name the folder of the built tools}"
-src="${CORAL_SOURCE_DIR:?CORAL_SOURCE_DIR must name the project root}"
 rao="$bin/coral-rao"
-tmp="$(mktemp -d "${TMPDIR:-/tmp}/coral_usage.XXXXXX")"
-trap 'rm -rf "$tmp"' EXIT
 [ -x "$rao" ] || { echo "FAIL: $rao is not built"; exit 1; }
 
 failures=0

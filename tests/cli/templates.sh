@@ -2,16 +2,7 @@
 # Every template is parsed and run by its tool (coral-rao unless the template's header says
 # `# tool: coral-<name>`); coral-rao results are checked in detail, the other tools' templates
 # must run and have their own CLI tests (tests/cli/coral_<name>.sh).
-set -u
-bin="${CORAL_BIN:?}"
-src="${CORAL_SOURCE_DIR:?}"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check <condition-description> <command...>
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
-}
+source "$(dirname "$0")/../support/cli_lib.sh"
 for case_file in "$src"/templates/*.yaml; do
   name=$(basename "$case_file" .yaml)
   out="$tmp/$name"

@@ -1,0 +1,25 @@
+# Shared preamble of the CLI tests (tests/cli/*.sh), sourced, never run by CTest itself.
+#   source "$(dirname "$0")/../support/cli_lib.sh"
+# sets: bin (CORAL_BIN, the built tools), src (CORAL_SOURCE_DIR, the project root), tmp (a fresh
+# folder removed on exit; a test that starts background jobs lists their pids in cli_pids so they
+# are killed first) and fail=0; defines check and within. A test ends with `exit $fail`.
+set -u
+bin="${CORAL_BIN:?CORAL_BIN must name the folder of the built tools}"
+src="${CORAL_SOURCE_DIR:?CORAL_SOURCE_DIR must name the project root}"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/coral_$(basename "$0" .sh).XXXXXX")
+cli_pids=()
+trap 'for p in "${cli_pids[@]}"; do kill -9 "$p" 2>/dev/null; done; rm -rf "$tmp"' EXIT
+fail=0
+
+# check <description> <command...>: runs the command; prints "FAIL: <description>" and sets
+# fail=1 when it returns non-zero, "ok: <description>" otherwise.
+check() {
+  local what=$1; shift
+  if ! "$@"; then echo "FAIL: $what"; fail=1; else echo "ok: $what"; fi
+}
+
+# within <actual> <expected> [relative tolerance, default 0.01]: true when |a - e| / |e| < tol.
+within() {
+  awk -v a="$1" -v b="$2" -v r="${3:-0.01}" \
+    'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d < r) }'
+}
