@@ -117,6 +117,8 @@ QuantityValue reduce_values(const QuantitySpec& q, const std::vector<double>& va
 
 bool cell_matches(const std::string& cell, const std::string& wanted) {
   if (cell == wanted) return true;
+  // a select value with '*' or '?' is a glob over the cell text (e.g. channel: "fender*.normal_force")
+  if (wanted.find_first_of("*?") != std::string::npos) return glob_match(wanted, cell);
   double a = 0, b = 0;
   if (!parse_number(cell, a) || !parse_number(wanted, b)) return false;
   return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
