@@ -32,7 +32,9 @@
 #            Positions 2/3: 17.455 m / 7.781 m for 572.8 / 927.6 kN (the truss weight grows by the
 #            lost leg buoyancy as it is lifted; the study sets the buoyancy of each position).
 #   fenders  fender<N>x / fender<N>y on the outer x and y side of each leg top: gap 1.0 ft, K_c = 1,000
-#            kips/ft (table 7.1, fig. 7.2), tangential Coulomb mu = 0.1 (assumed, C7-12), no damping.
+#            kips/ft (table 7.1, fig. 7.2), tangential Coulomb mu = 0.1 (assumed, C7-12), no damping,
+#            friction regularised over 0.05 m/s: with the default 0.01 m/s the Newton iterations stall
+#            when a leg top slides on two fenders at once (45 deg; see doc/drafts/truss-mating-study.md).
 #   sea      JONSWAP gamma 2.0, Tp 6.0 s, Hs 4/5/6 ft (sec. 7.3), uniform 1.0 kt current collinear
 #            with the waves; the study sets the heading of waves and current (0/45/90 deg).
 # Units: plain numbers are SI; strings may carry units.
@@ -133,21 +135,21 @@ connectors:
   # connectors[8..15]: fenders on the semi at the leg-top height, outer side of each leg (table 7.1, fig. 7.2);
   # normal from the semi towards the leg (leg moving along +normal opens the gap)
   - {name: fender1x, type: fender, body_a: semi, point_a: [10.1, 10.1, 5.85216], body_b: leg1_top, point_b: [0, 0, 0],
-     normal: [-1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [-1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
   - {name: fender1y, type: fender, body_a: semi, point_a: [10.1, 10.1, 5.85216], body_b: leg1_top, point_b: [0, 0, 0],
-     normal: [0, -1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [0, -1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
   - {name: fender2x, type: fender, body_a: semi, point_a: [-10.1, 10.1, 5.85216], body_b: leg2_top, point_b: [0, 0, 0],
-     normal: [1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
   - {name: fender2y, type: fender, body_a: semi, point_a: [-10.1, 10.1, 5.85216], body_b: leg2_top, point_b: [0, 0, 0],
-     normal: [0, -1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [0, -1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
   - {name: fender3x, type: fender, body_a: semi, point_a: [-10.1, -10.1, 5.85216], body_b: leg3_top, point_b: [0, 0, 0],
-     normal: [1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
   - {name: fender3y, type: fender, body_a: semi, point_a: [-10.1, -10.1, 5.85216], body_b: leg3_top, point_b: [0, 0, 0],
-     normal: [0, 1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [0, 1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
   - {name: fender4x, type: fender, body_a: semi, point_a: [10.1, -10.1, 5.85216], body_b: leg4_top, point_b: [0, 0, 0],
-     normal: [-1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [-1, 0, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
   - {name: fender4y, type: fender, body_a: semi, point_a: [10.1, -10.1, 5.85216], body_b: leg4_top, point_b: [0, 0, 0],
-     normal: [0, 1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1}
+     normal: [0, 1, 0], gap: "1.0 ft", stiffness: "1000 kips/ft", mu: 0.1, friction_width: 0.05}
 analysis:
   time:
     sea_state: hs4
@@ -157,7 +159,8 @@ analysis:
     seed: 1                     # the same sea for every compared variant
     wave_grid: {omega_min: 0.5, omega_max: 2.5, method: equal-energy, n: 100}   # [rad/s] Tp 6 s: wp 1.05 rad/s
   simulation:
-    initial: static             # static equilibrium of the six bodies, lines, beams and fenders in the current
+    initial: static             # static equilibrium of the six bodies, lines, beams and fenders
+    max_iterations: 60          # Newton iterations per step (corner contacts at 45 deg need more than 25)
     radiation: convolution
     output_interval: 0.1        # [s]
     checkpoint_interval: 0
