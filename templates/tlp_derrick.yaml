@@ -12,7 +12,10 @@
 # factors); doc/drafts/derrick.md describes every column.
 # Data reconciliation (doc/case-studies.md): C6-1..C6-9 (hull, wind, tendon EA) and C6-10..C6-21
 # (this template): displacement of the generated database, riser model, tendon section, footing
-# layout and stiffness, heights, footing numbering, slip capacity, heading interpolation, buoyancy.
+# layout and stiffness, heights, footing numbering, slip capacity, heading interpolation, buoyancy;
+# C6-22/C6-23: tendon EA tuned to table 6.5's heave period, hull heave/roll/pitch damping to its
+# damping ratios (coral-decay: heave 3.38 s / 4.8 %, roll and pitch 3.26 s / 4.4-4.7 % and 3.9-4.0 %).
+# The derrick study (templates/studies/derrick.yaml) runs the decay check and the three storms.
 # Hull: data/tlp (coral-hydro, no weight term in the .hst), radiation memory by convolution, first-
 # order excitation interpolated at 135 deg between the 120 and 150 deg headings of the database,
 # mean + slow drift by Newman's approximation; Morison drag on columns and pontoons for current and
@@ -67,6 +70,15 @@ bodies:
       - [0, 0, 0, 0, 0, 0]
       - [0, 0, 0, 0, 0, 0]
       - [0, 0, 0, 0, 0, 0]
+    linear_damping:             # C6-23: heave, roll, pitch damping of table 6.5 (4.77 / 4.70 / 4.01 % critical)
+                                #   less CORAL's own (0.09 / 0.05 / 0.05 %): stands in for the omitted FE risers'
+                                #   drag and the tendon end springs (C6-11, C6-12); B = zeta K T / pi [N s/m, N m s/rad]
+      - [0, 0, 0, 0, 0, 0]
+      - [0, 0, 0, 0, 0, 0]
+      - [0, 0, 7.37e6, 0, 0, 0]
+      - [0, 0, 0, 1.02e10, 0, 0]
+      - [0, 0, 0, 0, 7.80e9, 0]
+      - [0, 0, 0, 0, 0, 0]
     external_force: {force: [0, 0, "-9179 kN"], point: [0, 0, 36.60]}   # C6-11: riser top tension, table 6.3
                                 #   (205.9 + 7 x 104.3 = 936.0 t) at the tensioner deck, constant
     morison_members:            # drag only (WAMIT carries inertia): current and viscous damping
@@ -95,46 +107,47 @@ bodies:
     wind_areas:                 # 273.11 m^2 (twice the projected 136.55 m^2, sec. 6.5) x 1.4142; C_s 1.25, C_h 1.37
       - {area: 386.23, cs: 1.25, ch: 1.37, centre: [0, 0, 16.76]}     # centre of pressure 61.26 m
 line_types:
-  - name: tendon                # C6-12: 0.8128 m (32 in) steel pipe, EA 1.27e10 N (C6-7), neutrally buoyant
+  - name: tendon                # C6-12: 0.8128 m (32 in) steel pipe, neutrally buoyant; EA tuned (C6-22)
     diameter: 0.8128            # [m] drag diameter
     mass_per_length: 482        # [kg/m] steel area 0.0614 m^2
     displaced_area: 0.4702      # [m^2] = mass/rho: zero wet weight (flooded/ballasted compartments)
-    ea: 1.27e10                 # [N]
+    ea: 1.473e10                # [N] C6-22: gives coral-decay's heave period 3.38 s of table 6.5 (was the
+                                #   C6-7 start value 1.27e10 N: heave 3.62 s, pitch 3.46 s); pitch then 3.26 s
     ei: 0.0
     cd: 1.0
     ca: 1.0
 lines:                          # table 6.3: porches at -22.10 m, vertical tendons; unstretched length for
-                                # 880 t top pretension: 892.26 / (1 + T0/EA) m
+                                # 880 t top pretension: 892.26 / (1 + T0/EA) m (EA 1.473e10 N: 891.7376 m)
   - name: tendon1
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [33.01, 39.9, -914.36]}
     end_b: {body: tlp, point: [33.01, 39.9, -22.10]}
   - name: tendon2
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [39.9, 33.01, -914.36]}
     end_b: {body: tlp, point: [39.9, 33.01, -22.10]}
   - name: tendon3
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [39.9, -33.01, -914.36]}
     end_b: {body: tlp, point: [39.9, -33.01, -22.10]}
   - name: tendon4
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [33.01, -39.9, -914.36]}
     end_b: {body: tlp, point: [33.01, -39.9, -22.10]}
   - name: tendon5
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [-33.01, -39.9, -914.36]}
     end_b: {body: tlp, point: [-33.01, -39.9, -22.10]}
   - name: tendon6
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [-39.9, -33.01, -914.36]}
     end_b: {body: tlp, point: [-39.9, -33.01, -22.10]}
   - name: tendon7
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [-39.9, 33.01, -914.36]}
     end_b: {body: tlp, point: [-39.9, 33.01, -22.10]}
   - name: tendon8
-    segments: [{type: tendon, length: 891.6541, elements: 10}]
+    segments: [{type: tendon, length: 891.7376, elements: 10}]
     end_a: {anchor: [-33.01, 39.9, -914.36]}
     end_b: {body: tlp, point: [-33.01, 39.9, -22.10]}
 connectors:                     # C6-13/C6-14: footings at (+-3.81, +-6.096) m (substructure, 25 x 40 ft) and
@@ -166,7 +179,10 @@ analysis:
     dt: 0.05                    # [s] resolves the 3 s heave/pitch and the footing modes (0.2-0.4 s)
     ramp: 10                    # [s] (design: 100)
     seed: 1
-    wave_grid: {omega_min: 0.2, omega_max: 2.5, method: equal-energy, n: 100}
+    wave_grid: {omega_min: 0.2, omega_max: 2.5, method: jittered, n: 200}   # C6-24: uniform bins (0.0115
+                                #   rad/s) with a random frequency in each; equal-energy with 100 components put
+                                #   the whole tail above 1.36 rad/s (100-yr) into one component next to the
+                                #   3.3 s heave/pitch resonance and overstated the high band
   simulation:
     initial: static
     radiation: convolution
@@ -181,7 +197,8 @@ analysis:
     points: [cg, sub_foot, up_foot, sub_cg, up_cg]   # output points on the hull (below) for the accelerations
     rotation_centre: [0, 0, 8.56]   # [m] hull frame: r of API-4F measured from the hull CG
     band_periods: [25, 5]       # [s] low > 25 s > wave > 5 s > high
-    natural_periods: {pitch: 3.02, heave: 3.38}   # [s] table 6.5 (API-4F "natural period" variant)
+    natural_periods: {pitch: 3.26, heave: 3.38}   # [s] coral-decay of this template (C6-22; table 6.5: 3.02 / 3.38)
+                                #   for the API-4F "natural period" variant
     bolts:                      # tables 6.6-6.8: 8 bolts per footing (1-1/2 in A325), shear on 4
       count: 8
       shear_count: 4

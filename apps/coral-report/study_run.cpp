@@ -23,6 +23,7 @@
 #include "coral/io/output_set.hpp"
 #include "coral/report/bundle.hpp"
 #include "coral/report/study.hpp"
+#include "section_derrick.hpp"  // derrick tie-down section (variants with derrick.json)
 
 extern char** environ;
 
@@ -337,6 +338,7 @@ int run_study(const CommonOptions& common, const StudyRunOptions& opt) {
     io::write_file_atomic(dir / "study.yaml", s.str());
   }
   const report::BundleSummary s = report::write_bundle(study, records, dir, command_line(common), opt.plots);
+  for (const auto& p : add_derrick_section(study, records, dir, opt.plots).problems) log::warning(p);
   size_t done = 0;
   for (const auto& r : records) done += r.status == VariantRecord::Status::kDone;
   note(dir, "report " + (dir / "report.html").string() + ": " + std::to_string(done) + "/" +

@@ -223,6 +223,17 @@ void DerrickRecorder::write(io::OutputSet& out, double ramp_end) const {
     motion["wave_period_offset_s"] = num(wm.period_x);
     motion["natural_period_pitch_s"] = num(spec_.natural_pitch);
     motion["natural_period_heave_s"] = num(spec_.natural_heave);
+    // per band (low, wave, high): RMS about the mean and periodogram peak period (tables 6.10-6.12)
+    auto bands = [&](const char* key, const post::BandStatistics& b, double scale) {
+      motion[std::string(key) + "_band_rms"] = io::Json::numbers({b.rms[0] * scale, b.rms[1] * scale, b.rms[2] * scale});
+      motion[std::string(key) + "_band_peak_period_s"] =
+          io::Json::numbers({b.peak_period[0], b.peak_period[1], b.peak_period[2]});
+    };
+    const double to_deg = 180.0 / kPi;
+    bands("pitch_deg", post::band_statistics(split, tail(pitch_)), to_deg);
+    bands("roll_deg", post::band_statistics(split, tail(roll_)), to_deg);
+    bands("tilt_deg", post::band_statistics(split, tail(roll_), tail(pitch_)), to_deg);
+    bands("heave_m", post::band_statistics(split, tail(heave_)), 1.0);
     j["hull_motion"] = motion;
     io::Json acc = io::Json::array();
     for (const auto& p : points_) {

@@ -142,6 +142,29 @@ WaveMotion wave_motion(BandSplitter& split, std::span<const double> roll, std::s
   return m;
 }
 
+BandStatistics band_statistics(BandSplitter& split, std::span<const double> x, std::span<const double> y) {
+  const size_t n = split.size();
+  BandStatistics st;
+  std::vector<double> bx(n), by(n);
+  for (int b = 0; b < 3; ++b) {
+    const Band band = static_cast<Band>(b);
+    split.band(x, band, bx);
+    if (y.size() == n) split.band(y, band, by);
+    double mx = 0.0, my = 0.0;  // the low band holds the mean (k = 0): RMS about the mean
+    if (band == Band::low)
+      for (size_t j = 0; j < n; ++j) {
+        mx += bx[j] / static_cast<double>(n);
+        my += y.size() == n ? by[j] / static_cast<double>(n) : 0.0;
+      }
+    double s2 = 0.0;
+    for (size_t j = 0; j < n; ++j)
+      s2 += (bx[j] - mx) * (bx[j] - mx) + (y.size() == n ? (by[j] - my) * (by[j] - my) : 0.0);
+    st.rms[static_cast<size_t>(b)] = std::sqrt(s2 / static_cast<double>(n));
+    st.peak_period[static_cast<size_t>(b)] = y.size() == n ? split.peak_period(x, y, band) : split.peak_period(x, band);
+  }
+  return st;
+}
+
 void add_dry_body_loads(const DryBodyKinematics& k, const Vec3& p, const Vec6& wind_p, const Mat3& hull, double g,
                         LoadBreakdown& out) {
   const Vec3 lever = k.cog - p;

@@ -96,6 +96,15 @@ WaveMotion wave_motion(BandSplitter& split, std::span<const double> roll, std::s
                        std::span<const double> heave, std::span<const double> surge = {},
                        std::span<const double> sway = {});
 
+/// Per band (low, wave, high): RMS of the band record about its mean [unit of x] and the period of its largest
+/// periodogram bin [s] (0: empty band). With y given, the pair is one vector (e.g. roll and pitch):
+/// RMS of |(x, y)| and the peak of the summed periodograms. The band RMS of the tables 6.10-6.12
+/// columns "pitch RMS" and "heave RMS", used to tell wave-band from resonant (high band) response.
+struct BandStatistics {
+  std::array<double, 3> rms{}, peak_period{};
+};
+BandStatistics band_statistics(BandSplitter& split, std::span<const double> x, std::span<const double> y = {});
+
 /// Kinematics of a rigid dry body at one instant (inertial axes).
 struct DryBodyKinematics {
   double mass = 0.0;                  ///< [kg]

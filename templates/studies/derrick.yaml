@@ -1,0 +1,178 @@
+# CORAL study: derrick tie-down on the four-column TLP (Yang 2009, chapter 6: tables 6.5, 6.10-6.18,
+# figs. 6.13-6.18). Run with
+#   coral-report templates/studies/derrick.yaml -o derrick_study
+# (derrick_reduced.yaml: the same study with 1200 s storms, what doc/drafts/derrick-study.md reports;
+#  derrick_test.yaml: 6 s storms, no decay, for tests/cli/study_derrick.sh: plumbing only).
+#
+# Variants (1 + 3), one base case, all storms with the same wave and wind seed:
+#   decay                 coral-decay free decay of the hull (heave, roll, pitch) in calm water:
+#                         the tuning check of the tendon EA (C6-7, C6-22) against table 6.5
+#   storm-<hurricane>     coral-sim 3-hour storms at 135 deg, hurricane 10yr | 100yr | 1000yr
+#                         (table 6.4), with analysis.derrick (derrick.json, derrick_loads.csv)
+# Compared (generic tables and figures below, and the derrick section that coral-report adds when
+# the variants wrote derrick.json: apps/coral-report/section_derrick.hpp):
+#   natural periods (table 6.5); hull motion (fig. 6.11); accelerations at the substructure and
+#   derrick CoGs by the coupled simulation, API-4F with the wave-band peak periods and with the
+#   natural periods, API-4F with the wave-band surge term, and "API revised" (low + wave + high band
+#   maxima), horizontal and vertical (tables 6.10-6.12); force and moment breakdown into inertia,
+#   gravity and wind, total vs sum of maxima (figs. 6.13-6.17); footing reactions (fig. 6.18); slip,
+#   shear and tensile safety factors for 4 pretensions x 3 friction factors (tables 6.13-6.18).
+# derrick.json layout used below (apps/coral-sim/sim_derrick.hpp): accelerations[] in the order of
+# analysis.derrick.points of the base case = [cg, sub_foot, up_foot, sub_cg, up_cg] (index 3 = sub_cg,
+# 4 = up_cg); bodies[0] = derrick, bodies[1] = substructure (carrying the derrick).
+coral_study: 1
+name: derrick
+title: "TLP derrick tie-down: accelerations, load breakdown and footing safety factors (Yang 2009, ch. 6)"
+description: >-
+  Four-column TLP with 8 FE tendons (EA tuned to the natural periods of table 6.5, C6-22) and the 8
+  TTRs as an equivalent tensioner spring; derrick and substructure as dry rigid bodies on 3-directional
+  footing springs. Three hurricanes of 3 hours at 135 deg with the same seed. Data choices and gaps:
+  doc/case-studies.md C6-1..C6-22.
+base_case: ../tlp_derrick.yaml
+tool: coral-sim
+arguments: [--no-plots]
+set:                                   # for every variant
+  analysis.time.duration: 10800        # [s] 3-hour storms
+  analysis.time.ramp: 100              # [s] excluded from the maxima (derrick.json) and statistics
+  analysis.time.seed: 1                # shared by all storms
+
+variants:
+  - name: decay
+    tool: coral-decay
+    set:
+      analysis.decay:
+        drag: true
+        tests:
+          # static force held and released (the lines start in equilibrium; an imposed 0.3 m heave
+          # offset makes the stiff tendons' dynamic Newton fail at the release): ~0.1 m, ~0.06 deg
+          - {body: tlp, dof: heave, force: "12500 kN", duration: 45, dt: 0.05}
+          - {body: tlp, dof: roll, force: "155000 kN*m", duration: 45, dt: 0.05}
+          - {body: tlp, dof: pitch, force: "155000 kN*m", duration: 45, dt: 0.05}
+  - name: storm-{hurricane}
+    set:
+      analysis.time.sea_state: "{hurricane}"
+    matrix:
+      hurricane: [10yr, 100yr, 1000yr]
+
+quantities:
+  # --- natural periods (table 6.5: heave 3.38 s, roll 2.96 s, pitch 3.02 s)
+  - {name: tn_heave, label: Heave period, unit: s, from: natural_periods.csv, select: {dof: heave}, column: period_s,
+     variants: decay}
+  - {name: tn_roll, label: Roll period, unit: s, from: natural_periods.csv, select: {dof: roll}, column: period_s,
+     variants: decay}
+  - {name: tn_pitch, label: Pitch period, unit: s, from: natural_periods.csv, select: {dof: pitch}, column: period_s,
+     variants: decay}
+  - {name: zeta_heave, label: Heave damping, unit: "% critical", from: natural_periods.csv, select: {dof: heave},
+     column: damping_ratio, scale: 100, precision: 3, variants: decay}
+  - {name: zeta_pitch, label: Pitch damping, unit: "% critical", from: natural_periods.csv, select: {dof: pitch},
+     column: damping_ratio, scale: 100, precision: 3, variants: decay}
+  # --- hull motion (fig. 6.11) and the periods API-4F uses
+  - {name: surge_max, label: Surge max, unit: m, from: statistics.csv, select: {channel: tlp.surge}, column: max,
+     variants: "storm-*"}
+  - {name: heave_min, label: Set-down (heave min), unit: m, from: statistics.csv, select: {channel: tlp.heave},
+     column: min, variants: "storm-*"}
+  - {name: tilt_wave, label: Wave-band tilt max, unit: deg, from: derrick.json, path: hull_motion.wave_tilt_max_deg,
+     variants: "storm-*"}
+  - {name: t_wave_tilt, label: Tilt wave period, unit: s, from: derrick.json, path: hull_motion.wave_period_tilt_s,
+     variants: "storm-*"}
+  - {name: t_wave_heave, label: Heave wave period, unit: s, from: derrick.json, path: hull_motion.wave_period_heave_s,
+     variants: "storm-*"}
+  - {name: t_nat_pitch, label: Pitch natural period, unit: s, from: derrick.json,
+     path: hull_motion.natural_period_pitch_s, variants: "storm-*"}
+  - {name: t_nat_heave, label: Heave natural period, unit: s, from: derrick.json,
+     path: hull_motion.natural_period_heave_s, variants: "storm-*"}
+  # --- accelerations at the substructure CoG (index 3) and the derrick CoG (index 4), tables 6.10-6.12
+  - {name: ah_coupled_sub, label: Horizontal coupled sub-CG, unit: m/s², from: derrick.json,
+     path: accelerations, select: {point: sub_cg}, column: coupled_horizontal_m_s2, precision: 3, variants: "storm-*"}
+  - {name: ah_coupled_up, label: Horizontal coupled up-CG, unit: m/s², from: derrick.json,
+     path: accelerations, select: {point: up_cg}, column: coupled_horizontal_m_s2, precision: 3, variants: "storm-*"}
+  - {name: ah_revised_sub, label: Horizontal API revised sub-CG, unit: m/s², from: derrick.json,
+     path: accelerations, select: {point: sub_cg}, column: revised_horizontal_m_s2, precision: 3, variants: "storm-*"}
+  - {name: ah_revised_up, label: Horizontal API revised up-CG, unit: m/s², from: derrick.json,
+     path: accelerations, select: {point: up_cg}, column: revised_horizontal_m_s2, precision: 3, variants: "storm-*"}
+  - {name: ah_api_wave_up, label: Horizontal API-4F wave period up-CG, unit: m/s², from: derrick.json,
+     path: "accelerations[4].api4f_wave_period", column: horizontal_m_s2, precision: 3, variants: "storm-*"}
+  - {name: ah_api_surge_up, label: Horizontal API-4F + surge wave period up-CG, unit: m/s², from: derrick.json,
+     path: "accelerations[4].api4f_wave_period", column: horizontal_with_surge_m_s2, precision: 3,
+     variants: "storm-*"}
+  - {name: ah_api_nat_up, label: Horizontal API-4F natural period up-CG, unit: m/s², from: derrick.json,
+     path: "accelerations[4].api4f_natural_period", column: horizontal_m_s2, precision: 3, variants: "storm-*"}
+  - {name: av_coupled, label: Vertical coupled up-CG, unit: m/s², from: derrick.json,
+     path: accelerations, select: {point: up_cg}, column: coupled_vertical_m_s2, precision: 3, variants: "storm-*"}
+  - {name: av_revised, label: Vertical API revised up-CG, unit: m/s², from: derrick.json,
+     path: accelerations, select: {point: up_cg}, column: revised_vertical_m_s2, precision: 3, variants: "storm-*"}
+  - {name: av_api_wave, label: Vertical API-4F wave period up-CG, unit: m/s², from: derrick.json,
+     path: "accelerations[4].api4f_wave_period", column: vertical_m_s2, precision: 3, variants: "storm-*"}
+  - {name: av_api_nat, label: Vertical API-4F natural period up-CG, unit: m/s², from: derrick.json,
+     path: "accelerations[4].api4f_natural_period", column: vertical_m_s2, precision: 3, variants: "storm-*"}
+  # --- load totals vs sums of maxima (figs. 6.13-6.17), kN and kN m
+  - {name: der_fh_total, label: Derrick horizontal force total, unit: kN, from: derrick.json,
+     path: "bodies[0].maxima_N_Nm.f_horizontal", column: total, scale: 0.001, variants: "storm-*"}
+  - {name: der_fh_sum, label: Derrick horizontal force sum of maxima, unit: kN, from: derrick.json,
+     path: "bodies[0].maxima_N_Nm.f_horizontal", column: sum_of_maxima, scale: 0.001, variants: "storm-*"}
+  - {name: der_m_total, label: Derrick heeling moment total, unit: kN·m, from: derrick.json,
+     path: "bodies[0].maxima_N_Nm.m_overturning", column: total, scale: 0.001, variants: "storm-*"}
+  - {name: der_m_sum, label: Derrick heeling moment sum of maxima, unit: kN·m, from: derrick.json,
+     path: "bodies[0].maxima_N_Nm.m_overturning", column: sum_of_maxima, scale: 0.001, variants: "storm-*"}
+  - {name: sub_fh_total, label: Derrick + substructure horizontal force total, unit: kN, from: derrick.json,
+     path: "bodies[1].maxima_N_Nm.f_horizontal", column: total, scale: 0.001, variants: "storm-*"}
+  - {name: sub_fh_sum, label: Derrick + substructure horizontal force sum of maxima, unit: kN, from: derrick.json,
+     path: "bodies[1].maxima_N_Nm.f_horizontal", column: sum_of_maxima, scale: 0.001, variants: "storm-*"}
+  - {name: sub_m_total, label: Derrick + substructure heeling moment total, unit: kN·m, from: derrick.json,
+     path: "bodies[1].maxima_N_Nm.m_overturning", column: total, scale: 0.001, variants: "storm-*"}
+  - {name: sub_m_sum, label: Derrick + substructure heeling moment sum of maxima, unit: kN·m, from: derrick.json,
+     path: "bodies[1].maxima_N_Nm.m_overturning", column: sum_of_maxima, scale: 0.001, variants: "storm-*"}
+  # --- footing demands (tables 6.13-6.18, fig. 6.18), kN
+  - {name: der_slip, label: Derrick footing slip force, unit: kN, from: derrick.json,
+     path: "bodies[0].footing_demand", column: slip_N, scale: 0.001, variants: "storm-*"}
+  - {name: der_shear, label: Derrick footing shear force, unit: kN, from: derrick.json,
+     path: "bodies[0].footing_demand", column: shear_N, scale: 0.001, variants: "storm-*"}
+  - {name: der_uplift, label: Derrick footing uplift, unit: kN, from: derrick.json,
+     path: "bodies[0].footing_demand", column: uplift_N, scale: 0.001, variants: "storm-*"}
+  - {name: sub_slip, label: Substructure footing slip force, unit: kN, from: derrick.json,
+     path: "bodies[1].footing_demand", column: slip_N, scale: 0.001, variants: "storm-*"}
+  - {name: sub_shear, label: Substructure footing shear force, unit: kN, from: derrick.json,
+     path: "bodies[1].footing_demand", column: shear_N, scale: 0.001, variants: "storm-*"}
+  - {name: sub_uplift, label: Substructure footing uplift, unit: kN, from: derrick.json,
+     path: "bodies[1].footing_demand", column: uplift_N, scale: 0.001, variants: "storm-*"}
+
+tables:
+  - name: periods
+    title: "Free-decay natural periods and damping of the hull (table 6.5: heave 3.38 s, roll 2.96 s, pitch 3.02 s)"
+    quantities: [tn_heave, tn_roll, tn_pitch, zeta_heave, zeta_pitch]
+    variants: decay
+  - name: motion
+    title: "Hull motion and the periods the API-4F variants use (natural: table 6.5; wave: wave-band spectral peak)"
+    quantities: [surge_max, heave_min, tilt_wave, t_wave_tilt, t_wave_heave, t_nat_pitch, t_nat_heave]
+    variants: "storm-*"
+  - name: accelerations
+    title: "Accelerations at the derrick CoG by method (tables 6.10-6.12)"
+    quantities: [ah_coupled_sub, ah_coupled_up, ah_revised_sub, ah_revised_up, ah_api_wave_up, ah_api_surge_up,
+                 ah_api_nat_up, av_coupled, av_revised, av_api_wave, av_api_nat]
+    variants: "storm-*"
+  - name: totals
+    title: "Phased total load vs sum of the component maxima (figs. 6.13-6.17)"
+    quantities: [der_fh_total, der_fh_sum, der_m_total, der_m_sum, sub_fh_total, sub_fh_sum, sub_m_total, sub_m_sum]
+    variants: "storm-*"
+  - name: footings
+    title: "Footing demands: slip (along the rail), shear (across) and uplift maxima (tables 6.13-6.18)"
+    quantities: [der_slip, der_shear, der_uplift, sub_slip, sub_shear, sub_uplift]
+    variants: "storm-*"
+
+figures:
+  - {name: periods_bar, type: bar, title: "Free-decay natural periods of the hull", quantities: [tn_heave, tn_roll, tn_pitch],
+     variants: decay, ylabel: "Period [s]"}
+  - {name: acc_horizontal_bar, type: bar, title: "Horizontal acceleration at the derrick CoG by method",
+     quantities: [ah_coupled_up, ah_revised_up, ah_api_wave_up, ah_api_surge_up, ah_api_nat_up], variants: "storm-*",
+     ylabel: "Acceleration [m/s²]"}
+  - {name: acc_vertical_bar, type: bar, title: "Vertical acceleration at the derrick CoG by method",
+     quantities: [av_coupled, av_revised, av_api_wave, av_api_nat], variants: "storm-*", ylabel: "Acceleration [m/s²]"}
+  - {name: uplift_1000yr, title: "Up-wave footing vertical reactions, 1000-year hurricane (fig. 6.18)",
+     from: timeseries.csv, x: time, y: sub_foot_pm.fz, y_scale: 0.001, variants: "storm-1000yr",
+     xlabel: "Time [s]", ylabel: "Substructure footing pm Fz [kN]"}
+  - {name: derrick_uplift_1000yr, title: "Upper-derrick up-wave footing vertical reaction, 1000-year hurricane (fig. 6.18)",
+     from: timeseries.csv, x: time, y: up_foot_pm.fz, y_scale: 0.001, variants: "storm-1000yr",
+     xlabel: "Time [s]", ylabel: "Derrick footing pm Fz [kN]"}
+  - {name: derrick_fx_1000yr, title: "Upper-derrick force breakdown Fx, 1000-year hurricane (fig. 6.12)",
+     from: derrick_loads.csv, x: time_s, y: derrick.total.fx_N, y_scale: 0.001, variants: "storm-1000yr",
+     xlabel: "Time [s]", ylabel: "Total Fx on the derrick [kN]"}
