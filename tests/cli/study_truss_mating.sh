@@ -8,7 +8,8 @@
 #  - the glob selects (largest of the four lines / eight fenders) equal the largest channel of statistics.csv;
 #  - physics: the mean of the four lines' mean tensions is within 5 % of the static design value of each
 #    position (90 kips at p1, 208.5 kips at p3: C7-8; the current tilts the truss, so single lines differ),
-#    the fenders carry no force while their gap is open.
+#    the fenders carry no force while their gap is open;
+#  - with chromium installed: headless render, all 7 images loaded, screenshot (else SKIP).
 source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-report"
 [ -x "$tool" ] || { echo "FAIL: $tool is not built"; exit 1; }
@@ -105,6 +106,22 @@ sys.exit(1 if bad or n == 0 else 0)
 PY
 check "tables = summary.json, glob selects and physics: $(tr '\n' ' ' < "$tmp/verify.log")" test $? -eq 0
 cat "$tmp/verify.log"
+
+# headless rendering (needs chromium): all 7 figures load, screenshot written
+browser=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$browser" ]; then
+  echo "SKIP: chromium not installed: headless render check not run (apt-get install chromium)"
+else
+  flags=(--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run --hide-scrollbars
+         --virtual-time-budget=3000 --user-data-dir="$tmp/chrome")
+  timeout 30 "$browser" "${flags[@]}" --dump-dom "file://$tmp/a/report.html" > "$tmp/dom.html" 2> "$tmp/chrome.log"
+  check "chromium: 7 images, none broken ($(grep -o 'data-images="[0-9]*"\|data-broken-images="[0-9]*"' "$tmp/dom.html" | tr '\n' ' '))" \
+    grep -q 'data-images="7" data-broken-images="0"' "$tmp/dom.html"
+  timeout 30 "$browser" "${flags[@]}" --window-size=1200,3000 --screenshot="$tmp/shot.png" "file://$tmp/a/report.html" \
+    >> "$tmp/chrome.log" 2>&1
+  check "chromium screenshot written" test -s "$tmp/shot.png"
+  [ -n "${CORAL_KEEP_SCREENSHOT:-}" ] && cp "$tmp/shot.png" "$CORAL_KEEP_SCREENSHOT"
+fi
 
 [ $fail -eq 0 ] && echo "study_truss_mating: all checks passed"
 exit $fail
