@@ -182,7 +182,8 @@ analysis:
     wave_grid: {omega_min: 0.2, omega_max: 2.5, method: jittered, n: 200}   # C6-24: uniform bins (0.0115
                                 #   rad/s) with a random frequency in each; equal-energy with 100 components put
                                 #   the whole tail above 1.36 rad/s (100-yr) into one component next to the
-                                #   3.3 s heave/pitch resonance and overstated the high band
+                                #   3.3 s heave/pitch resonance and overstated the high band (heave; the pitch
+                                #   high band stays 3-6 x Yang's, C6-24 open)
   simulation:
     initial: static
     radiation: convolution
