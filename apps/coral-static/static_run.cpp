@@ -172,6 +172,7 @@ void run_static(const CommonOptions& common, const StaticRunOptions& opt) {
                          {opt.offset_direction_deg, opt.max_force, opt.steps}, net_names);
   }
   out.open("equilibrium.json") << summary.dump(2) << "\n";
+  out.open("summary.json") << summary.dump(2) << "\n";  // the same: what coral-report waits for
   out.commit();
 }
 
