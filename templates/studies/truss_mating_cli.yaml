@@ -3,7 +3,7 @@
 # headings 0/45/90 deg x Hs 4/5/6 ft = 27 coral-sim variants sharing one wave seed (variants differ only in
 # position, Hs and heading), 1-hour records as sec. 7.4 (fig. 7.6):
 #   coral-report templates/studies/truss_mating_cli.yaml -o /tmp/tm_cli -j 2   (tests/cli/study_truss_mating.sh)
-# truss_mating_demo.yaml: the same 27 variants at 600 s; truss_mating_cli.yaml: 2 variants, 120 s (CLI test).
+# truss_mating_demo.yaml: the same 27 variants at 700 s (200 s ramp); truss_mating_cli.yaml: 2 variants, 120 s (CLI test).
 # Position axis (table 7.1; doc/case-studies.md C7-3, C7-8, C7-11), set per variant:
 #   p1 draft 390.8 ft, dtop 19.2 ft: data/semi_truss,      truss body at z = 0,        lines 22.359 m paid out, buoyancy 9,742.44 t
 #   p2 draft 375.0 ft, dtop 35.0 ft: data/semi_truss_pos2, truss body raised 4.816 m,  lines 17.455 m, buoyancy 9,672.08 t
