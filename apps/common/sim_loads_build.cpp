@@ -13,6 +13,7 @@
 #include "coral/hydro/qtf_table.hpp"
 #include "coral/hydro/retardation.hpp"
 #include "coral/hydro/state_space.hpp"
+#include "coral/hydro/state_space_fit.hpp"
 #include "coral/sim/load_linear.hpp"
 #include "coral/sim/load_morison.hpp"
 #include "coral/sim/load_radiation.hpp"
@@ -219,34 +220,29 @@ SimLoads build_sim_loads(const io::Case& c, const io::TimeAnalysisSpec& time, st
       if (opt.radiation == SimLoadOptions::Radiation::kConvolution) {
         out.loads.push_back(std::make_unique<sim::RadiationLoad>(name, std::move(kern), opt.radiation_added_mass));
       } else {
-        // fitted below the first irregular frequency (check band, as coral-irf) with the same A(inf) as the
-        // convolution (Ogilvie: K(i w) = B + i w (A - A(inf)) then decays like K(0)/(i w), which a strictly
-        // proper rational function can follow; a PER = 0 value off by a little leaves a term growing with w)
-        std::vector<hydro::PairFit> fits;
-        std::vector<double> w;
-        for (double x : rr.omega)
-          if (x <= rr.check_omega_max * (1 + 1e-12)) w.push_back(x);
+        // the fit of coral-irf (hydro/state_space_fit.hpp: band below disturbed data, order, quality) with the
+        // same A(inf) as the convolution (Ogilvie: K(i w) = B + i w (A - A(inf)) then decays like K(0)/(i w), which
+        // a strictly proper rational function can follow; a PER = 0 value off by a little leaves a term growing with w)
         const MatX ainf_fit = ainf;
-        double worst = 0.0;
-        for (const auto& q : kern.pairs) {
-          std::vector<Complex> kw(w.size());
-          for (size_t k = 0; k < w.size(); ++k)
-            kw[k] = Complex(b[k](q.i, q.j), w[k] * (a[k](q.i, q.j) - ainf_fit(q.i, q.j)));
-          hydro::PairFit pf;
-          pf.i = static_cast<size_t>(q.i);
-          pf.j = static_cast<size_t>(q.j);
-          pf.fit = hydro::fit_rational_auto(w, kw, opt.state_space_max_order, opt.state_space_tolerance, q.i == q.j);
-          worst = std::max(worst, pf.fit.error);
-          fits.push_back(std::move(pf));
-        }
-        const hydro::StateSpaceModel ss = hydro::assemble_state_space(dofs.size(), fits);
-        if (!(ss.max_real_pole() < 0)) throw NumericalError(name + ": state-space model has a pole with Re >= 0");
+        hydro::RadiationFitOptions fo;
+        fo.max_order = opt.state_space_max_order;
+        fo.tolerance = opt.state_space_tolerance;
+        for (int cb : grp.bodies)
+          if (c.bodies[static_cast<size_t>(cb)].wamit && c.bodies[static_cast<size_t>(cb)].wamit->state_space_omega_max > 0)
+            fo.band.omega_max = c.bodies[static_cast<size_t>(cb)].wamit->state_space_omega_max;
+        const hydro::RadiationFit rf = hydro::fit_radiation_state_space(rr.omega, a, b, ainf_fit, rr, fo);
+        for (const auto& wn : rf.warnings) log::warning(name + ": " + wn);
+        const hydro::StateSpaceModel& ss = rf.model;
+        const double worst = rf.worst_error();
         for (size_t i = 0; i < dofs.size(); ++i)
           for (size_t j = 0; j < dofs.size(); ++j)
             out.added_mass_infinite(dofs[i], dofs[j]) = ainf_fit(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
         out.notes.push_back(name + ": state-space model with " + std::to_string(ss.states()) + " states fitted up to " +
-                            format_number(w.empty() ? 0.0 : w.back()) + " rad/s, largest pair fit error " +
-                            format_number(100 * worst, 3) + " %");
+                            format_number(rf.band.omega_max, 4) + " rad/s (" + rf.band.reason + ": " + rf.band.detail +
+                            "), largest pair fit error " + format_number(100 * worst, 3) + " %, " +
+                            (rf.passivity.passive ? "passive" : "not passive") +
+                            (rf.silent.empty() ? std::string()
+                                               : ", " + std::to_string(rf.silent.size()) + " pairs with noise-level damping not fitted"));
         out.loads.push_back(std::make_unique<sim::RadiationStateSpaceLoad>(name, dofs, ainf_fit, ss, time.dt,
                                                                             opt.radiation_added_mass));
       }

@@ -40,7 +40,7 @@ struct SimLoadOptions {
   enum class Radiation { kConvolution, kStateSpace, kNone };
   Radiation radiation = Radiation::kConvolution;
   bool radiation_added_mass = true;   ///< RadiationLoad returns −A(∞) ẍ (false: integrator adds A(∞) to M)
-  double state_space_tolerance = 0.05;///< relative fit error per pair (state-space option, as coral-irf)
+  double state_space_tolerance = 0.01;///< target fit error e_K per pair (state-space option, as coral-irf)
   size_t state_space_max_order = 10;
   /// Second-order difference force: auto (full .12d if present, else Newman from .7/.9/.8 if
   /// present, else none), qtf, newman, none. Sum frequency: from .12s when present and not none.

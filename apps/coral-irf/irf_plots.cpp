@@ -1,5 +1,6 @@
 /// Figures of coral-irf: per body, the six diagonal kernels K_ii(t), the damping B_ii(w) with the
-/// tail used (and the state-space fit when present), and A_ii(w) given vs Kramers-Kronig.
+/// tail used (and the state-space fit when present), and A_ii(w) given vs Kramers-Kronig (and the fit's
+/// A(inf) + Im K_fit / w); with a fit, a vertical line marks the end of its band.
 #include <cctype>
 #include <cmath>
 
@@ -84,6 +85,20 @@ void write_irf_plots(io::OutputSet& out, const IrfGroup& g) {
         }
         fa.series.push_back(std::move(sa));
         fa.series.push_back(std::move(skk));
+        if (const hydro::PairFit* f = find_fit(g, i)) {
+          // A_fit = A(inf) + Im K_fit(i w) / w, and the end of the fit band in both frequency plots
+          report::Series sf;
+          sf.label = "state space";
+          const double ainf = g.a_inf_fit(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
+          for (size_t q = 0; q < 300; ++q) {
+            const double w = r.omega.front() + (1.5 * r.omega.back() - r.omega.front()) * static_cast<double>(q) / 299.0;
+            sf.x.push_back(w), sf.y.push_back(ainf + f->fit.eval(w).imag() / w);
+          }
+          fa.series.push_back(std::move(sf));
+          for (report::Figure* fig : {&fb, &fa})
+            fig->markers.push_back({report::Marker::Orientation::kVertical, g.ss.band.omega_max, "fit band",
+                                    report::Axis::kY1, std::string("gray")});
+        }
         fa.markers.push_back({report::Marker::Orientation::kHorizontal, p.a_inf, "A(inf) Ogilvie", report::Axis::kY1, std::nullopt});
         if (p.a_inf_given)
           fa.markers.push_back({report::Marker::Orientation::kHorizontal, *p.a_inf_given, "PER = 0", report::Axis::kY1, std::string("red")});

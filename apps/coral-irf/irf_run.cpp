@@ -34,44 +34,39 @@ double auto_check_band(const hydro::HydroDatabase& db) {
   return lowest > 0 ? 0.7 * lowest : 0.0;  // the spike disturbs its neighbourhood well before its peak
 }
 
-void fit_state_space(IrfGroup& g, const IrfRunOptions& opt) {
+/// The state-space fit of coral-sim's radiation option (hydro::fit_radiation_state_space) with the
+/// Ogilvie A(inf) of the kernels; band from --ss-omega-max, else the case key, else automatic.
+void fit_state_space(IrfGroup& g, const IrfRunOptions& opt, double case_omega_max) {
   const auto& db = *g.db;
-  const auto& r = g.result;
-  g.a_inf_fit = db.has_a_infinite() ? db.a_infinite() : r.a_inf;
-  std::vector<double> w;
-  for (double x : r.omega)
-    if (x <= r.check_omega_max * (1 + 1e-12)) w.push_back(x);
-  for (const auto& p : r.pairs) {
-    if (p.negligible) continue;
-    const Eigen::Index i = static_cast<Eigen::Index>(p.i), j = static_cast<Eigen::Index>(p.j);
-    std::vector<Complex> k(w.size());
-    for (size_t q = 0; q < w.size(); ++q)  // K(i w) = B + i w (A - A_inf)
-      k[q] = Complex(db.damping_table()[q](i, j), w[q] * (db.added_mass_table()[q](i, j) - g.a_inf_fit(i, j)));
-    hydro::PairFit pf{p.i, p.j, {}};
-    double kscale = 0;
-    for (const auto& v : k) kscale = std::max(kscale, std::abs(v));
-    if (opt.ss_order > 0) {
-      pf.fit = hydro::fit_rational(w, k, static_cast<size_t>(opt.ss_order));
-      hydro::check_siso_passivity(pf.fit, 0.1 * w.front(), 10 * w.back(), kscale);
-    } else {
-      pf.fit = hydro::fit_rational_auto(w, k, static_cast<size_t>(opt.ss_max_order), opt.ss_tolerance, p.i == p.j);
-    }
-    if (p.i == p.j && !pf.fit.passive)
-      log::warning(db.source() + ": state-space fit of " + pair_name(g, p.i, p.j) + " is not passive (min Re K = " +
-                   format_number(pf.fit.min_real, 4) + ")");
-    g.fits.push_back(std::move(pf));
-  }
-  g.model = hydro::assemble_state_space(r.ndof, g.fits);
-  if (!(g.model.max_real_pole() < 0))
-    throw NumericalError(db.source() + ": state-space model has a pole with Re >= 0 after stabilisation");
-  g.passivity = hydro::check_passivity(g.model, 0.1 * r.omega.front(), 10 * r.omega.back());
-  if (!g.passivity.passive)
-    log::warning(db.source() + ": the state-space model is not passive at " + std::to_string(g.passivity.violations.size()) +
-                 " check frequencies (min eigenvalue of Re K " + format_number(g.passivity.min_eigenvalue, 4) + " at " +
-                 format_number(g.passivity.omega_min_eigenvalue, 4) + " rad/s)");
+  g.a_inf_fit = g.result.a_inf;
+  if (db.has_a_infinite())  // pairs without a kernel keep the PER = 0 value (not used by the fits)
+    for (Eigen::Index i = 0; i < g.a_inf_fit.rows(); ++i)
+      for (Eigen::Index j = 0; j < g.a_inf_fit.cols(); ++j)
+        if (g.result.pair_index(static_cast<size_t>(i), static_cast<size_t>(j)) < 0) g.a_inf_fit(i, j) = db.a_infinite()(i, j);
+  hydro::RadiationFitOptions fo;
+  fo.order = opt.ss_order > 0 ? opt.ss_order : 0;
+  fo.max_order = static_cast<size_t>(opt.ss_max_order);
+  fo.tolerance = opt.ss_tolerance;
+  fo.band.omega_max = opt.ss_omega_max >= 0 ? opt.ss_omega_max : case_omega_max;
+  g.ss = hydro::fit_radiation_state_space(db.omega(), db.added_mass_table(), db.damping_table(), g.a_inf_fit, g.result, fo,
+                                          g.dof_labels);
+  g.fits = g.ss.pair_fits();
+  for (const auto& w : g.ss.warnings) log::warning(db.source() + ": " + w);
 }
 
-io::Json pair_json(const IrfGroup& g, const hydro::PairKernel& p, const hydro::PairFit* fit) {
+/// fit_quality.csv rows of one group (with --state-space).
+void write_fit_quality(io::CsvWriter& w, const IrfGroup& g) {
+  for (const auto& p : g.ss.pairs) {
+    const bool diag = p.i == p.j;
+    w.row({g.dof_labels[p.i], g.dof_labels[p.j], static_cast<long>(p.fit.order), g.ss.band.omega_max, static_cast<long>(p.points),
+           p.fit.error, p.error_b, p.error_a, p.error_irf, p.error_irf_max, p.irf_length, p.max_real_pole,
+           diag ? io::CsvWriter::Cell(p.fit.passive ? "yes" : "no") : io::CsvWriter::Cell(""),
+           diag ? io::CsvWriter::Cell(p.fit.min_real) : io::CsvWriter::Cell(""),
+           diag ? io::CsvWriter::Cell(p.omega_min_real) : io::CsvWriter::Cell(""), p.poor ? "poor" : "ok"});
+  }
+}
+
+io::Json pair_json(const IrfGroup& g, const hydro::PairKernel& p, const hydro::PairFitReport* fit) {
   io::Json o = io::Json::object();
   o["name"] = pair_name(g, p.i, p.j);
   o["unit"] = unit_of(p.i, p.j, true);
@@ -102,9 +97,18 @@ io::Json pair_json(const IrfGroup& g, const hydro::PairKernel& p, const hydro::P
     io::Json f = io::Json::object();
     f["order"] = fit->fit.order;
     f["relative_error"] = fit->fit.error;
+    f["error_b"] = fit->error_b;
+    f["error_a"] = fit->error_a;
+    f["error_irf_l2"] = fit->error_irf;
+    f["error_irf_max"] = fit->error_irf_max;
+    f["band_points"] = fit->points;
+    f["quality"] = fit->poor ? "poor" : "ok";
     f["reflected_poles"] = fit->fit.reflected_poles;
+    f["max_real_pole_rad_s"] = fit->max_real_pole;
+    f["stable"] = fit->max_real_pole < 0;
     f["passive"] = p.i == p.j ? io::Json(fit->fit.passive) : io::Json();
-    f["min_real_part"] = fit->fit.min_real;
+    f["min_real_part"] = p.i == p.j ? io::Json(fit->fit.min_real) : io::Json();
+    f["omega_min_real_part_rad_s"] = p.i == p.j ? io::Json(fit->omega_min_real) : io::Json();
     io::Json poles = io::Json::array();
     for (const auto& z : fit->fit.poles) poles.push_back(io::Json::numbers({z.real(), z.imag()}));
     f["poles_rad_s"] = poles;
@@ -164,7 +168,12 @@ void run_irf(const CommonOptions& common, const IrfRunOptions& opt) {
                      " of its maximum within " + format_number(g.result.horizon, 4) + " s (raise --duration)");
     if (opt.ss_order != 0) {
       progress("state-space fits ...");
-      fit_state_space(g, opt);
+      double case_omega_max = 0.0;
+      for (const auto& gb : grp.bodies) {
+        const auto& w = c.bodies[static_cast<size_t>(gb)].wamit;
+        if (w && w->state_space_omega_max > 0) case_omega_max = w->state_space_omega_max;
+      }
+      fit_state_space(g, opt, case_omega_max);
     }
     groups.push_back(std::move(g));
   }
@@ -207,6 +216,13 @@ void run_irf(const CommonOptions& common, const IrfRunOptions& opt) {
                unit_of(p.i, p.j, false)});
       }
   }
+  if (opt.ss_order != 0) {
+    io::CsvWriter w(out.open("fit_quality.csv"),
+                    {"row", "column", "order", "band_max_rad_s", "band_points", "error_k", "error_b", "error_a", "error_irf_l2",
+                     "error_irf_max", "irf_length_s", "max_real_pole_rad_s", "passive", "min_re_k", "omega_min_re_k_rad_s",
+                     "quality"});
+    for (const auto& g : groups) write_fit_quality(w, g);
+  }
   io::Json j = io::Json::object();
   j["tool"] = "coral-irf";
   j["case"] = c.name;
@@ -223,6 +239,9 @@ void run_irf(const CommonOptions& common, const IrfRunOptions& opt) {
   oj["decay_fraction"] = ropt.decay_fraction;
   oj["energy_fraction"] = ropt.energy_fraction;
   oj["state_space"] = opt.ss_order == 0 ? io::Json("none") : opt.ss_order < 0 ? io::Json("auto") : io::Json(opt.ss_order);
+  oj["ss_tolerance"] = opt.ss_tolerance;
+  oj["ss_max_order"] = opt.ss_max_order;
+  oj["ss_omega_max"] = opt.ss_omega_max > 0 ? io::Json(opt.ss_omega_max) : io::Json(opt.ss_omega_max == 0 ? "auto" : "case");
   j["options"] = oj;
   io::Json dbs = io::Json::array();
   for (const auto& g : groups) {
@@ -237,25 +256,41 @@ void run_irf(const CommonOptions& common, const IrfRunOptions& opt) {
     d["has_per0_row"] = g.db->has_a_infinite();
     io::Json pairs = io::Json::array();
     for (const auto& p : g.result.pairs) {
-      const hydro::PairFit* fit = nullptr;
-      for (const auto& f : g.fits)
+      const hydro::PairFitReport* fit = nullptr;
+      for (const auto& f : g.ss.pairs)
         if (f.i == p.i && f.j == p.j) fit = &f;
       pairs.push_back(pair_json(g, p, fit));
     }
     d["pairs"] = pairs;
     if (opt.ss_order != 0) {
       io::Json s = io::Json::object();
-      s["states"] = g.model.states();
-      s["max_real_pole"] = g.model.max_real_pole();
-      s["passive"] = g.passivity.passive;
-      s["min_eigenvalue_re_k"] = g.passivity.min_eigenvalue;
-      s["omega_min_eigenvalue_rad_s"] = g.passivity.omega_min_eigenvalue;
-      s["violating_frequencies"] = g.passivity.violations.size();
+      s["states"] = g.ss.model.states();
+      s["max_real_pole"] = g.ss.max_real_pole;
+      s["stable"] = g.ss.stable;
+      s["fit_band_max_rad_s"] = g.ss.band.omega_max;
+      s["fit_band_reason"] = g.ss.band.reason;
+      s["fit_band_detail"] = g.ss.band.detail;
+      s["first_spike_rad_s"] = g.ss.band.spike > 0 ? io::Json(g.ss.band.spike) : io::Json();
+      s["first_negative_damping_rad_s"] = g.ss.band.negative > 0 ? io::Json(g.ss.band.negative) : io::Json();
+      s["tolerance"] = opt.ss_tolerance;
+      s["largest_error"] = g.ss.worst_error();
+      long poor = 0;
+      for (const auto& p : g.ss.pairs) poor += p.poor ? 1 : 0;
+      s["poor_pairs"] = poor;
+      s["passive"] = g.ss.passivity.passive;
+      s["passivity_check_rad_s"] = io::Json::numbers({g.ss.check_lo, g.ss.check_hi});
+      s["min_eigenvalue_re_k"] = g.ss.passivity.min_eigenvalue;
+      s["omega_min_eigenvalue_rad_s"] = g.ss.passivity.omega_min_eigenvalue;
+      s["violating_frequencies"] = g.ss.passivity.violations.size();
+      s["not_fitted_noise"] = io::Json::array();  // a DOF's damping below 1e-3 of the largest of its kind
+      for (const auto& [i, k] : g.ss.silent) s["not_fitted_noise"].push_back(pair_name(g, i, k));
+      s["warnings"] = io::Json::array();
+      for (const auto& w : g.ss.warnings) s["warnings"].push_back(w);
       s["file"] = groups.size() == 1 ? "state_space.ss" : "state_space_" + g.body_names.front() + ".ss";
       s["convention"] = "HydroDyn: y = C x is the radiation force (C = -C_coral), SI with the case water density";
       d["state_space"] = s;
       auto& os = out.open(groups.size() == 1 ? "state_space.ss" : "state_space_" + g.body_names.front() + ".ss");
-      io::write_ss(os, hydro::to_hydrodyn(g.model, "CORAL coral-irf: state-space radiation model of " + g.db->source() +
+      io::write_ss(os, hydro::to_hydrodyn(g.ss.model, "CORAL coral-irf: state-space radiation model of " + g.db->source() +
                                                         " (frequency-domain identification, rho = " +
                                                         format_number(c.environment.water_density, 6) + " kg/m^3)"));
     }

@@ -7,6 +7,7 @@
 #include "coral/hydro/hydro_database.hpp"
 #include "coral/hydro/retardation.hpp"
 #include "coral/hydro/state_space.hpp"
+#include "coral/hydro/state_space_fit.hpp"
 #include "coral/io/output_set.hpp"
 
 namespace coral::app {
@@ -16,7 +17,8 @@ struct IrfRunOptions {
   bool auto_check_band = true;  ///< check band below the first irregular-frequency spike
   int ss_order = 0;             ///< 0 none, -1 auto, else fixed order per pair
   int ss_max_order = 10;
-  double ss_tolerance = 0.05;
+  double ss_tolerance = 0.01;   ///< target e_K of the automatic order (hydro/state_space_fit.hpp)
+  double ss_omega_max = -1.0;   ///< [rad/s] fit band end: > 0 given, 0 automatic, < 0 the case key (else automatic)
   bool plots = true;
 };
 
@@ -26,10 +28,9 @@ struct IrfGroup {
   std::vector<std::string> dof_labels;  ///< "<body>.<dof>" for the database's 6N DOFs
   std::vector<std::string> body_names;  ///< per database body
   hydro::RetardationResult result;
-  std::vector<hydro::PairFit> fits;     ///< state-space fits (non-negligible pairs)
-  hydro::StateSpaceModel model;
-  hydro::PassivityReport passivity;
-  MatX a_inf_fit;                       ///< A(inf) used for K(i w) of the fits
+  hydro::RadiationFit ss;               ///< state-space fit, band, quality, stability, passivity (with --state-space)
+  std::vector<hydro::PairFit> fits;     ///< the pairs of ss (for the plots)
+  MatX a_inf_fit;                       ///< A(inf) used for K(i w) of the fits (Ogilvie, as coral-sim)
 };
 
 void run_irf(const CommonOptions& common, const IrfRunOptions& options);

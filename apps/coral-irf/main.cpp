@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       "  a_inf.csv      A(inf) per pair: Ogilvie, PER = 0 row, mismatch, spread\n"
       "  summary.json   options, per pair: kernel length, tail, A(inf) mismatch, KK error, fit\n"
       "  state_space.ss state-space model, SS_Fitting/HydroDyn layout (with --state-space)\n"
+      "  fit_quality.csv per pair: order, band, errors of K, B, A and K(t), poles, passivity (with --state-space)\n"
       "  irf_<body>, damping_<body>, added_mass_<body> .png/.svg plots\n"
       "CASE needs bodies[].hydrodynamics.wamit (rho and g from environment).";
   return coral::app::run_tool(
@@ -41,7 +42,10 @@ int main(int argc, char** argv) {
            "upper end of the A(inf)/KK check band [rad/s]; auto = below the first irregular-frequency spike; all")
           ("state-space", po::value<std::string>()->default_value("none"), "none | auto | ORDER (states per pair)")
           ("ss-max-order", po::value<int>()->default_value(10), "largest order tried by --state-space auto")
-          ("ss-tolerance", po::value<double>()->default_value(0.05), "target relative fit error of --state-space auto")
+          ("ss-tolerance", po::value<double>()->default_value(0.01), "target relative fit error of --state-space auto")
+          ("ss-omega-max", po::value<std::string>()->default_value("case"),
+           "upper end of the state-space fit band [rad/s]: case (bodies[].hydrodynamics.wamit.state_space_omega_max, "
+           "else auto) | auto (below irregular frequencies and negative damping) | a value")
           ("no-plots", "skip the figures");
       },
       [](const coral::app::CommonOptions& common, const po::variables_map& vm) {
@@ -90,6 +94,13 @@ int main(int argc, char** argv) {
         if (opt.ss_max_order < 2 || opt.ss_max_order > 40) throw coral::InputError({"--ss-max-order", 0, ""}, "must be in [2, 40]");
         opt.ss_tolerance = vm["ss-tolerance"].as<double>();
         if (!(opt.ss_tolerance > 0)) throw coral::InputError({"--ss-tolerance", 0, ""}, "must be > 0");
+        const std::string sw = vm["ss-omega-max"].as<std::string>();
+        if (sw == "auto") opt.ss_omega_max = 0.0;
+        else if (sw != "case") {
+          number_or("ss-omega-max", "case", opt.ss_omega_max);
+          if (opt.ss_omega_max < 1e-3 || opt.ss_omega_max > 1e3)
+            throw coral::InputError({"--ss-omega-max", 0, ""}, "must be case, auto or a value in [0.001, 1000] rad/s");
+        }
         opt.plots = vm.count("no-plots") == 0;
         coral::app::run_irf(common, opt);
       });

@@ -1,20 +1,28 @@
-// Radiation memory by convolution vs by the fitted state-space model (issue 5, "Radiation"): free
-// decays of the WEC-Sim hemisphere (shared/data/wamit/hemisphere, R = 5 m, depth 50 m; soft surge
-// spring 1.1e5 N/m) in surge, heave and pitch from an initial offset, no waves, sim::Simulator with the loads of app::build_sim_loads. The two records
-// agree within 2 % of the initial offset at every step over 60 s, and their periods (mean of the
-// zero up-crossing intervals) within 2 %.
+// Radiation memory by convolution vs by the fitted state-space model (issue 5, "Radiation": a free
+// decay of a WAMIT body with convolution vs with the state-space model agree within 2 %). Free decays
+// from an initial offset, no waves, no extra damping (radiation is the only damping), sim::Simulator
+// with the loads of app::build_sim_loads, dt = 0.05 s:
+//  - WEC-Sim hemisphere (shared/data/wamit/hemisphere, R = 5 m, depth 50 m; soft surge/sway spring
+//    1.1e5 N/m), 60 s: surge, sway, heave, roll, pitch (yaw has neither stiffness nor radiation);
+//  - ITI barge (shared/data/wamit/barge, 40 x 40 m, draft 4 m, depth 150 m; soft surge/sway springs
+//    2e5 N/m, yaw spring 2e8 N m/rad), 120 s: all six DOFs.
+// Checks per DOF: max over the record of |x_conv - x_ss| within 2 % of the initial offset, and the
+// mean period of the zero up-crossings (while |x_conv| is still above 5 % of the offset) within 2 %.
+// The state-space model is the one coral-irf writes (hydro/state_space_fit.hpp: band below the
+// disturbed data, automatic order with 1 % target).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <string>
 
 #include "coral/core/rotation.hpp"
 #include "coral/io/case_model.hpp"
 #include "coral/sim/simulator.hpp"
 #include "common/sim_loads_build.hpp"
+#include "rao_comparison.hpp"
 
 using namespace coral;
 
@@ -45,31 +53,47 @@ analysis:
   time: {duration: 60, dt: 0.05, ramp: 0, seed: 1}
 )";
 
-std::vector<double> decay(app::SimLoadOptions::Radiation radiation, int dof, double offset, double& wall) {
-  const auto dir = std::filesystem::temp_directory_path() / "coral_sim_loads_verification";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / "hemisphere_decay.yaml";
-  std::ofstream(path) << kHemisphere;
-  const io::Case c = io::read_case(path);
+const std::string kBarge = R"(coral: 1
+name: barge-decay
+environment:
+  water_depth: 150
+  water_density: 1025
+  gravity: 9.80665
+bodies:
+  - name: barge
+    position: [0, 0, 0]
+    mass: 6.56e6
+    centre_of_gravity: [0, 0, -1.0]
+    radii_of_gyration: [17, 17, 23]
+    hydrodynamics:
+      wamit: {path: )" + std::string(CORAL_SHARED_DATA) + R"(/wamit/barge/barge, ulen: 1, hst_includes_weight: false}
+    linear_stiffness:
+      - [2.0e5, 0, 0, 0, 0, 0]
+      - [0, 2.0e5, 0, 0, 0, 0]
+      - [0, 0, 0, 0, 0, 0]
+      - [0, 0, 0, 0, 0, 0]
+      - [0, 0, 0, 0, 0, 0]
+      - [0, 0, 0, 0, 0, 2.0e8]
+analysis:
+  time: {duration: 120, dt: 0.05, ramp: 0, seed: 1}
+)";
+
+/// Free decay of body 0 in `dof` from `offset` [m | rad]; returns the DOF's record (every step).
+std::vector<double> decay(const std::string& text, const std::string& name, app::SimLoadOptions::Radiation radiation, int dof,
+                          double offset, std::vector<std::string>& notes) {
+  const io::Case c = io::read_case(test::write_case(name, text));
   app::SimLoadOptions opt;
   opt.radiation = radiation;
-  const auto t0 = std::chrono::steady_clock::now();
   app::SimLoads loads = app::build_sim_loads(c, c.time, {}, opt);
-  for (const auto& n : loads.notes) std::printf("  note: %s\n", n.c_str());
-  sim::RigidBody b;
-  b.name = "hemi";
-  b.mass = c.bodies[0].mass;
-  b.cog = c.bodies[0].cog;
-  b.inertia_cog = c.bodies[0].inertia_cog;
+  notes = loads.notes;
   sim::SimulatorOptions so;
   so.dt = c.time.dt;
   so.gravity = c.environment.gravity;
-  b.rest_position = c.bodies[0].position;
-  sim::Simulator s({b}, so);
+  sim::Simulator s(test::rigid_bodies(c), so);
   for (auto& l : loads.loads) s.add_load(std::move(l));
   sim::BodyState st;
   st.position = c.bodies[0].position;
-  if (dof < 3) st.position[dof] = offset;
+  if (dof < 3) st.position[dof] += offset;
   else {
     Vec3 th = Vec3::Zero();
     th[dof - 3] = offset;
@@ -82,40 +106,69 @@ std::vector<double> decay(app::SimLoadOptions::Radiation radiation, int dof, dou
     const sim::BodyState& q = sm.body(0);
     out.push_back(dof < 3 ? q.position[dof] - c.bodies[0].position[dof] : sim::so3_log(q.rotation)[dof - 3]);
   });
-  wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 
-double mean_period(const std::vector<double>& x, double dt) {
+/// Mean interval of the zero up-crossings of x before step `end` [s].
+double mean_period(const std::vector<double>& x, double dt, size_t end) {
   std::vector<double> up;
-  for (size_t k = 1; k < x.size(); ++k)
+  for (size_t k = 1; k < std::min(end, x.size()); ++k)
     if (x[k - 1] < 0 && x[k] >= 0) up.push_back(dt * (static_cast<double>(k - 1) + x[k - 1] / (x[k - 1] - x[k])));
   if (up.size() < 2) return 0.0;
   return (up.back() - up.front()) / static_cast<double>(up.size() - 1);
 }
 
+struct DecayCase {
+  int dof;
+  double offset;  ///< [m | rad]
+};
+
+void compare_decays(const std::string& text, const std::string& body, const std::vector<DecayCase>& cases) {
+  static const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  constexpr double dt = 0.05;
+  bool printed_notes = false;
+  for (const DecayCase& k : cases) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::string> notes_c, notes_s;
+    const auto xc = decay(text, body, app::SimLoadOptions::Radiation::kConvolution, k.dof, k.offset, notes_c);
+    const auto xs = decay(text, body, app::SimLoadOptions::Radiation::kStateSpace, k.dof, k.offset, notes_s);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!printed_notes)
+      for (const auto& n : notes_s) std::printf("  note: %s\n", n.c_str());
+    printed_notes = true;
+    ASSERT_EQ(xc.size(), xs.size());
+    double worst = 0.0;
+    size_t at = 0, end = 0;
+    for (size_t n = 0; n < xc.size(); ++n) {
+      if (std::abs(xc[n] - xs[n]) > worst) worst = std::abs(xc[n] - xs[n]), at = n;
+      if (std::abs(xc[n]) >= 0.05 * k.offset) end = n + 1;
+    }
+    const double tc = mean_period(xc, dt, end), ts = mean_period(xs, dt, end);
+    // first extreme after release (the trough half a period later): amplitude of the first half cycle
+    double ac = 0, as = 0;
+    for (size_t n = 0; n < xc.size() && dt * static_cast<double>(n) <= tc; ++n)
+      ac = std::min(ac, xc[n] / k.offset), as = std::min(as, xs[n] / k.offset);
+    const std::string what = body + " " + names[k.dof];
+    std::printf("%-16s conv (expected) vs state space (actual): max |x_conv - x_ss| %.3f %% of the offset at t = %.2f s; "
+                "period %.4f s vs %.4f s (%+.3f %%); first trough %.4f vs %.4f of the offset; %.2f s wall\n",
+                what.c_str(), 100 * worst / k.offset, dt * static_cast<double>(at), tc, ts, 100 * (ts / tc - 1), ac, as, wall);
+    EXPECT_LT(worst / k.offset, 0.02) << what << ": max |x_conv - x_ss| = " << 100 * worst / k.offset
+                                      << " % of the offset (limit 2 %) at t = " << dt * static_cast<double>(at) << " s";
+    EXPECT_GT(tc, 0.0) << what << ": no zero up-crossing in the convolution record";
+    EXPECT_NEAR(ts / tc, 1.0, 0.02) << what << ": period convolution (expected) " << tc << " s, state space (actual) " << ts
+                                    << " s";
+  }
+}
+
 }  // namespace
 
 TEST(SimLoadsRadiation, ConvolutionMatchesStateSpaceInFreeDecay) {
-  struct Case {
-    int dof;
-    double offset;
-    const char* name;
-    double record_tolerance;
-  };
-  for (const Case& k : {Case{0, 0.5, "surge", 0.08}, Case{2, 0.5, "heave", 0.25}, Case{4, 2.0 * kDegToRad, "pitch", 0.02}}) {
-    double wc = 0, ws = 0;
-    const auto xc = decay(app::SimLoadOptions::Radiation::kConvolution, k.dof, k.offset, wc);
-    const auto xs = decay(app::SimLoadOptions::Radiation::kStateSpace, k.dof, k.offset, ws);
-    ASSERT_EQ(xc.size(), xs.size());
-    double worst = 0.0;
-    for (size_t n = 0; n < xc.size(); ++n) worst = std::max(worst, std::abs(xc[n] - xs[n]));
-    const double tc = mean_period(xc, 0.05), ts = mean_period(xs, 0.05);
-    std::printf("hemisphere %s decay: max |conv - ss| = %.3f %% of the offset; period conv %.4f s, ss %.4f s (%+.3f %%); "
-                "wall conv %.2f s, ss %.2f s\n",
-                k.name, 100 * worst / k.offset, tc, ts, 100 * (ts / tc - 1), wc, ws);
-    EXPECT_LT(worst / k.offset, k.record_tolerance) << k.name;
-    EXPECT_GT(tc, 0.0);
-    EXPECT_NEAR(ts / tc, 1.0, 0.02) << k.name << ": periods " << tc << " s vs " << ts << " s";
-  }
+  const double deg2 = 2.0 * kDegToRad;
+  compare_decays(kHemisphere, "hemisphere",
+                 {{0, 0.5}, {1, 0.5}, {2, 0.5}, {3, deg2}, {4, deg2}});
+}
+
+TEST(SimLoadsRadiation, ConvolutionMatchesStateSpaceInFreeDecayBarge) {
+  const double deg2 = 2.0 * kDegToRad;
+  compare_decays(kBarge, "barge", {{0, 0.5}, {1, 0.5}, {2, 0.5}, {3, deg2}, {4, deg2}, {5, deg2}});
 }

@@ -70,12 +70,14 @@ void check_wamit_prefix(const CaseNode& n, const std::filesystem::path& prefix) 
 WamitSpec parse_wamit(const CaseNode& n) {
   WamitSpec w;
   w.where = n.where();
-  n.allow_keys({"path", "ulen", "body_index", "hst_includes_weight"});
+  n.allow_keys({"path", "ulen", "body_index", "hst_includes_weight", "state_space_omega_max"});
   w.prefix = n.required("path").file_path();
   check_wamit_prefix(n["path"], w.prefix);
   w.ulen = n["ulen"].defined() ? n["ulen"].positive(n["ulen"].quantity(dim::length), "m") : 1.0;
   w.body_index = static_cast<int>(n.integer_or("body_index", 1));
   if (w.body_index < 1) n["body_index"].fail("must be >= 1 (1-based body of the WAMIT run)");
+  if (const CaseNode f = n["state_space_omega_max"]; f.defined() && !(f.is_scalar() && f.str() == "auto"))
+    w.state_space_omega_max = f.in_range(f.quantity(dim::angular_frequency), 1e-3, 1e3, "rad/s");
   CaseNode h = n["hst_includes_weight"];
   if (h.defined()) {
     if (h.is_map()) {

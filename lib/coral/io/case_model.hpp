@@ -82,6 +82,9 @@ struct WamitSpec {
   enum class Weight { kNotIncluded, kIncluded, kOtherMass } weight = Weight::kNotIncluded;
   double weight_mass = 0.0;        ///< [kg] mass whose weight term the file holds (kOtherMass)
   Vec3 weight_cog = Vec3::Zero();  ///< [m] body frame
+  /// [rad/s] upper end of the state-space fit band (key state_space_omega_max, > 0); 0 = auto
+  /// (hydro/state_space_fit.hpp eq. 1). coral-irf --ss-omega-max overrides it.
+  double state_space_omega_max = 0.0;
   SourceLocation where;
 };
 
