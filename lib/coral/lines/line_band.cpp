@@ -3,14 +3,64 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Core>
+
 namespace coral::lines {
 
+namespace {
+
+/// Substitutions for kl = ku = K with fixed-size dot products on the full-width rows; the first
+/// and last K rows take the general loops. a: row storage (width w), inv: reciprocal pivots.
+/// The neighbour term (j = i ∓ 1) is kept out of the dot product: the dot product of row i then
+/// does not wait for the previous row's result, and the dependency chain from row to row is a single
+/// multiply-subtract (the substitutions are latency-bound otherwise).
+template <int K>
+void solve_fixed(const double* a, size_t w, int n, const double* inv, double* b) {
+  using Seg = Eigen::Map<const Eigen::Matrix<double, K - 1, 1>>;
+  for (int i = 0; i < n; ++i) {
+    const double* row = a + static_cast<size_t>(i) * w;  // row[j − i + K] = A(i, j)
+    double s = b[i];
+    if (i >= K) {
+      s -= Seg(row).dot(Seg(b + i - K));
+      s -= row[K - 1] * b[i - 1];
+    } else {
+      for (int j = 0; j < i; ++j) s -= row[j - i + K] * b[j];
+    }
+    b[i] = s;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const double* row = a + static_cast<size_t>(i) * w;
+    double s = b[i];
+    if (i + K < n) {
+      s -= Seg(row + K + 2).dot(Seg(b + i + 2));
+      s -= row[K + 1] * b[i + 1];
+    } else {
+      for (int j = i + 1; j < n; ++j) s -= row[j - i + K] * b[j];
+    }
+    b[i] = s * inv[i];
+  }
+}
+
+}  // namespace
+
 BandMatrix::BandMatrix(int n, int kl, int ku)
-    : n_(n), kl_(kl), ku_(ku), w_(static_cast<size_t>(kl + ku + 1)), a_(static_cast<size_t>(n) * w_, 0.0) {}
+    : n_(n), kl_(kl), ku_(ku), w_(static_cast<size_t>(kl + ku + 1)), a_(static_cast<size_t>(n) * w_, 0.0),
+      inv_(static_cast<size_t>(n), 0.0) {}
 
-void BandMatrix::set_zero() { std::fill(a_.begin(), a_.end(), 0.0); }
+void BandMatrix::set_zero() {
+  std::fill(a_.begin(), a_.end(), 0.0);
+  inv_ok_ = false;
+}
 
-void BandMatrix::assign(const BandMatrix& other) { std::copy(other.a_.begin(), other.a_.end(), a_.begin()); }
+void BandMatrix::assign(const BandMatrix& other) {
+  std::copy(other.a_.begin(), other.a_.end(), a_.begin());
+  inv_ok_ = false;
+}
+
+void BandMatrix::refresh_inverse() const {
+  for (int i = 0; i < n_; ++i) inv_[static_cast<size_t>(i)] = 1.0 / a_[static_cast<size_t>(i) * w_ + static_cast<size_t>(kl_)];
+  inv_ok_ = true;
+}
 
 void BandMatrix::make_identity(int k) {
   for (int j = std::max(0, k - kl_); j <= std::min(n_ - 1, k + ku_); ++j) (*this)(k, j) = 0.0;
@@ -33,10 +83,16 @@ int BandMatrix::factor() {
       for (int j = 1; j <= jn; ++j) ri[j] -= l * rk[j];
     }
   }
+  refresh_inverse();
   return -1;
 }
 
 void BandMatrix::solve(double* b) const {
+  if (!inv_ok_) refresh_inverse();
+  if (kl_ == 14 && ku_ == 14) {  // the FE line tangent (line_dynamics.cpp)
+    solve_fixed<14>(a_.data(), w_, n_, inv_.data(), b);
+    return;
+  }
   // Forward: L y = b (unit diagonal), L(i, j) for j in i − kl .. i − 1.
   for (int i = 0; i < n_; ++i) {
     const double* ri = a_.data() + static_cast<size_t>(i) * w_ + static_cast<size_t>(kl_ - i);  // ri[j] = A(i, j)

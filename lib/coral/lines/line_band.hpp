@@ -13,6 +13,11 @@
 /// definite for any usable dt and G = ∫PPᵀ/EA positive definite: a quasi-definite matrix, which
 /// has an LU (LDLᵀ when symmetric) factorisation in any symmetric ordering (Vanderbei 1995).
 /// The factorisation checks every pivot and reports a zero or non-finite one.
+///
+/// Solve speed: the substitutions are row dot products over contiguous memory; for the line
+/// tangent's half-bandwidth 14 they use fixed-size (unrolled, SIMD) dot products, and the backward
+/// substitution multiplies by the reciprocal pivots (kept next to the factors; recomputed from the
+/// stored diagonal after any write through operator(), e.g. a checkpoint restore).
 #include <vector>
 
 #include "coral/core/types.hpp"
@@ -27,7 +32,10 @@ class BandMatrix {
   int lower() const { return kl_; }
   int upper() const { return ku_; }
   /// Entry (i, j), |i − j| inside the band (not checked in release builds).
-  double& operator()(int i, int j) { return a_[static_cast<size_t>(i) * w_ + static_cast<size_t>(j - i + kl_)]; }
+  double& operator()(int i, int j) {
+    inv_ok_ = false;
+    return a_[static_cast<size_t>(i) * w_ + static_cast<size_t>(j - i + kl_)];
+  }
   double operator()(int i, int j) const { return a_[static_cast<size_t>(i) * w_ + static_cast<size_t>(j - i + kl_)]; }
   bool in_band(int i, int j) const { return j - i <= ku_ && i - j <= kl_ && i >= 0 && j >= 0 && i < n_ && j < n_; }
   void set_zero();
@@ -47,6 +55,9 @@ class BandMatrix {
   int n_ = 0, kl_ = 0, ku_ = 0;
   size_t w_ = 0;
   std::vector<double> a_;
+  mutable std::vector<double> inv_;  ///< 1 / U(i, i) of the factors (valid when inv_ok_)
+  mutable bool inv_ok_ = false;
+  void refresh_inverse() const;
 };
 
 }  // namespace coral::lines

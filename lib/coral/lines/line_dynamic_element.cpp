@@ -28,6 +28,10 @@ inline void interpolate(const double* c, const double* y, Vec3& out) {
 
 }  // namespace
 
+/// Point masses and forces of the element (both paths).
+void add_point_attachments(const DynamicEvalContext& ctx, const DynamicElementData& d, const double* ye,
+                           const double* ae, Vec15& Re, Mat15* K);
+
 DynamicElementData make_dynamic_element_data(const LineModel& model, int e, double ei_floor, double zeta) {
   DynamicElementData d;
   const LineElement& el = model.elements()[static_cast<size_t>(e)];
@@ -50,6 +54,23 @@ DynamicElementData make_dynamic_element_data(const LineModel& model, int e, doub
   d.add_t = rho * t.displaced_area * t.ca_axial;
   d.fk_n = rho * t.displaced_area * (1.0 + t.ca);
   d.diameter = t.diameter;
+  d.kb.setZero();
+  d.mc.setZero();
+  d.wz.setZero();
+  d.gl.setZero();
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const ElementShape& sh = d.sh[g];
+    const Eigen::Vector4d c0(sh.c0[0], sh.c0[1], sh.c0[2], sh.c0[3]), c1(sh.c1[0], sh.c1[1], sh.c1[2], sh.c1[3]),
+        c2(sh.c2[0], sh.c2[1], sh.c2[2], sh.c2[3]);
+    const Vec3 p(sh.p[0], sh.p[1], sh.p[2]);
+    d.n0.col(g) = c0;
+    d.n1.col(g) = c1;
+    d.pw.col(g) = d.W[g] * p;
+    d.kb += (d.W[g] * d.ei) * c2 * c2.transpose();
+    d.mc += (d.W[g] * d.ml) * c0 * c0.transpose();
+    d.wz += (d.W[g] * d.dry_weight) * c0;
+    d.gl += (d.W[g] * d.inv_ea) * p * p.transpose();
+  }
   for (const Attachment& at : model.attachments) {
     if (at.s < el.s0 || at.s > el.s0 + L) continue;
     double xi = 0.0;
@@ -67,6 +88,7 @@ void DynamicEvalContext::cache_seabed() {
   seabed_k = sb.stiffness;
   seabed_mu = sb.friction;
   seabed_l2 = sb.friction_length * sb.friction_length;
+  current_dir = Vec3(std::cos(model->current.heading_rad), std::sin(model->current.heading_rad), 0.0);
 }
 
 Vec3 morison_load(const LineModel& model, const LineType& t, const Vec3& r, const Vec3& a, const Vec3& rd,
@@ -89,6 +111,10 @@ Vec3 morison_load(const LineModel& model, const LineType& t, const Vec3& r, cons
 void dynamic_element(const DynamicEvalContext& ctx, const DynamicElementData& d, const double* ye, const double* ve,
                      const double* ae, const double* yref, const Vec3* u_wave, const Vec3* du_wave, Vec15& Re,
                      Mat15* K) {
+  if (!K) {
+    dynamic_element_residual(ctx, d, ye, ve, ae, yref, u_wave, du_wave, Re);
+    return;
+  }
   const LineModel& model = *ctx.model;
   const Mat3 I = Mat3::Identity();
   const bool seabed_damping = ctx.seabed && model.seabed.damping > 0.0;
@@ -256,7 +282,14 @@ void dynamic_element(const DynamicEvalContext& ctx, const DynamicElementData& d,
           K->block<1, 3>(kLambdaOffset[m], kGroupOffset[j]) += (W * sh.p[m] * d.ba_ea * sh.c1[j]) * dcdot;
     }
   }
+  add_point_attachments(ctx, d, ye, ae, Re, K);
+}
+
+void add_point_attachments(const DynamicEvalContext& ctx, const DynamicElementData& d, const double* ye,
+                           const double* ae, Vec15& Re, Mat15* K) {
   // Point attachments: static vertical force and structural point mass.
+  const LineModel& model = *ctx.model;
+  const double cm = ctx.cm;
   const double rho = model.environment.water_density, gravity = model.environment.gravity;
   for (const DynamicElementData::Point& p : d.points) {
     Vec3 r = Vec3::Zero(), rdd = Vec3::Zero();
@@ -274,6 +307,100 @@ void dynamic_element(const DynamicEvalContext& ctx, const DynamicElementData& d,
           K->block<3, 3>(kGroupOffset[i], kGroupOffset[j]).diagonal().array() += cm * mass * p.sh.c0[i] * p.sh.c0[j];
     }
   }
+}
+
+}  // namespace coral::lines
+
+namespace coral::lines {
+
+void dynamic_element_residual(const DynamicEvalContext& ctx, const DynamicElementData& d, const double* ye,
+                              const double* ve, const double* ae, const double* yref, const Vec3* u_wave,
+                              const Vec3* du_wave, Vec15& Re) {
+  using M34 = Eigen::Matrix<double, 3, 4>;
+  using M3G = Eigen::Matrix<double, 3, kGaussPoints>;
+  const LineModel& model = *ctx.model;
+  const bool garrett = ctx.stretch == StretchLaw::kGarrett;
+  const bool drag = d.cn0 > 0.0 || d.ct0 > 0.0;
+  const bool seabed_damping = ctx.seabed && model.seabed.damping > 0.0;
+  const bool current = model.current.defined();
+  const Vec3& nb = ctx.seabed_normal;
+  // The element's position groups (r1, r1', r2, r2') as columns; Gauss-point values by one product.
+  M34 Y, Yv, Ya;
+  for (int k = 0; k < 4; ++k) {
+    Y.col(k) = Eigen::Map<const Vec3>(ye + kGroupOffset[k]);
+    Yv.col(k) = Eigen::Map<const Vec3>(ve + kGroupOffset[k]);
+    Ya.col(k) = Eigen::Map<const Vec3>(ae + kGroupOffset[k]);
+  }
+  const M3G R = Y * d.n0, A = Y * d.n1, RD = Yv * d.n0, RDD = Ya * d.n0;
+  const Vec3 lam_nodes(ye[6], ye[7], ye[14]);
+  M3G FR, FA;                                 // W (f − q_s) without the linear terms; W λ ∇c
+  Eigen::Matrix<double, kGaussPoints, 1> GC;  // c + (BA/EA) ċ
+  for (int g = 0; g < kGaussPoints; ++g) {
+    const double W = d.W[g];
+    const Vec3 r = R.col(g), a = A.col(g);
+    const double l = a.norm();
+    const Vec3 tt = a / l;
+    const double c = garrett ? 0.5 * (a.squaredNorm() - 1.0) : l - 1.0;
+    const Vec3 grad = garrett ? a : tt;
+    double sub = 0.0, dsub = 0.0;
+    submerged(r.z(), d.diameter, sub, dsub);
+    // f_nl − q_s,nl: added mass, wave inertia, drag, seabed damping minus seabed penalty and friction;
+    // net buoyancy −ρ g A_e sub (the step of the static buoyancy and its smoothing combined).
+    Vec3 f(0.0, 0.0, -d.bw * sub);
+    if (ctx.seabed) {
+      const double pen = ctx.seabed_offset - r.dot(nb);
+      if (pen > 0.0) {
+        if (ctx.seabed_k > 0.0) {
+          const double N = ctx.seabed_k * pen;
+          f -= N * nb;
+          if (ctx.seabed_mu > 0.0) {
+            Vec3 rr = r;
+            if (yref) interpolate(d.sh[g].c0, yref, rr);
+            const Vec3 dr = r - rr;
+            const Vec3 ut = dr - nb.dot(dr) * nb;
+            const double rh = std::sqrt(ut.squaredNorm() + ctx.seabed_l2);
+            f += (ctx.seabed_mu * N / rh) * ut;
+          }
+        }
+        if (seabed_damping) {
+          const double delta = 0.25 * d.diameter;
+          const double fade = std::min(pen / delta, 1.0);
+          f += (fade * model.seabed.damping * nb.dot(RD.col(g))) * nb;
+        }
+      }
+    }
+    if (sub > 0.0) {
+      const Vec3 rdd = RDD.col(g);
+      const double tr = tt.dot(rdd);
+      f += (sub * l) * (d.add_n * (rdd - tr * tt) + d.add_t * tr * tt);
+      if (u_wave) {
+        const Vec3& du = du_wave[g];
+        f -= (sub * l * d.fk_n) * (du - du.dot(tt) * tt);
+      }
+      if (drag) {
+        Vec3 V = -RD.col(g);
+        if (current) V += model.current.speed_at(r.z()) * ctx.current_dir;
+        if (u_wave) V += u_wave[g];
+        const double vt = V.dot(tt);
+        const Vec3 vn = V - vt * tt;
+        f -= (sub * l) * (d.cn0 * vn.norm() * vn + d.ct0 * std::abs(vt) * vt * tt);
+      }
+    }
+    FR.col(g) = W * f;
+    const double* p = d.sh[g].p;
+    FA.col(g) = (W * (p[0] * lam_nodes[0] + p[1] * lam_nodes[1] + p[2] * lam_nodes[2])) * grad;
+    double cdot = 0.0;
+    if (d.ba_ea > 0.0) cdot = grad.dot(Yv * d.n1.col(g));
+    GC[g] = c + d.ba_ea * cdot;
+  }
+  // Position rows of the groups: Σ_g (N fr + N' fa) + bending + structural inertia + dry weight.
+  M34 G = FR * d.n0.transpose() + FA * d.n1.transpose() + Y * d.kb + Ya * d.mc;
+  G.row(2) += d.wz.transpose();
+  for (int k = 0; k < 4; ++k) Re.segment<3>(kGroupOffset[k]) = G.col(k);
+  // λ rows: Σ_g W P (c + (BA/EA) ċ) − Σ_g W P Pᵀ λ / EA.
+  const Vec3 gl = d.pw * GC - d.gl * lam_nodes;
+  for (int m = 0; m < 3; ++m) Re[kLambdaOffset[m]] = gl[m];
+  add_point_attachments(ctx, d, ye, ae, Re, nullptr);
 }
 
 }  // namespace coral::lines

@@ -39,6 +39,15 @@ struct DynamicElementData {
   double fk_n = 0.0;          ///< ρ A_e (1 + C_a) [kg/m]
   double diameter = 0.0;
   int type = 0;
+  /// Residual fast path (dynamic_element without tangent): the Gauss-point shape values as matrix
+  /// columns and the terms linear in the unknowns integrated once (same 5-point rule):
+  ///   kb = EI Σ W N'' N''ᵀ (bending), mc = m̃ Σ W N Nᵀ (structural mass), wz = m̃ g Σ W N (dry
+  ///   weight, vertical), pw = [W P_m] (λ rows), gl = Σ W P Pᵀ / EA (λ rows, −λ/EA term).
+  Eigen::Matrix<double, 4, kGaussPoints> n0, n1;
+  Eigen::Matrix<double, 3, kGaussPoints> pw;
+  Eigen::Matrix4d kb, mc;
+  Eigen::Vector4d wz;
+  Eigen::Matrix3d gl;
   /// Point masses / forces inside the element: shape at the attachment and the attachment.
   struct Point {
     ElementShape sh;
@@ -58,19 +67,28 @@ struct DynamicEvalContext {
   bool seabed = false;
   Vec3 seabed_normal = Vec3::UnitZ();
   double seabed_offset = 0.0, seabed_k = 0.0, seabed_mu = 0.0, seabed_l2 = 0.0;
-  /// Fills the seabed cache from ctx.model.
+  /// Current direction (cos, sin, 0) of model->current's heading, cached with the seabed.
+  Vec3 current_dir = Vec3::UnitX();
+  /// Fills the seabed and current-direction caches from ctx.model.
   void cache_seabed();
 };
 
 /// Builds the per-element data (ei_floor: numerical minimum EI per element).
 DynamicElementData make_dynamic_element_data(const LineModel& model, int e, double ei_floor, double axial_damping_ratio);
 
-/// Residual (and, when K != nullptr, tangent) of element e. y, v, acc, y_ref: the element's 15
+/// Residual (and, when K != nullptr, tangent) of element e. Without K the residual is evaluated by
+/// dynamic_element_residual (the same terms, linear parts precomputed). y, v, acc, y_ref: the element's 15
 /// unknowns, their velocities and accelerations, and the friction reference. u_wave/du_wave: wave
 /// velocity and acceleration at the element's Gauss points (nullptr: still water).
 void dynamic_element(const DynamicEvalContext& ctx, const DynamicElementData& d, const double* y, const double* v,
                      const double* acc, const double* y_ref, const Vec3* u_wave, const Vec3* du_wave, Vec15& R,
                      Mat15* K);
+
+/// Residual only (the K == nullptr case of dynamic_element): the linear terms (bending, structural
+/// inertia, dry weight, λ/EA) by the element's precomputed matrices, the rest per Gauss point.
+void dynamic_element_residual(const DynamicEvalContext& ctx, const DynamicElementData& d, const double* y,
+                              const double* v, const double* acc, const double* y_ref, const Vec3* u_wave,
+                              const Vec3* du_wave, Vec15& R);
 
 /// Morison load per unstretched length [N/m] of the fluid on the line at one point (drag on the
 /// relative normal and axial velocity plus Froude–Krylov + added-mass inertia of the normal wave

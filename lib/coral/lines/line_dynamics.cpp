@@ -177,6 +177,8 @@ void LineDynamics::update_kinematics() {
 }
 
 void LineDynamics::assemble(bool tangent) {
+  ++count_.assemblies;
+  if (tangent) ++count_.tangents;
   R_.setZero();
   if (tangent) J_.set_zero();
   Vec15 Re;
@@ -242,6 +244,7 @@ void LineDynamics::condense() const {
       if (i >= 0 && i < n_ && !fixed_[static_cast<size_t>(i)]) work_[i] = jcol_[c][k];
     }
     F_.solve(work_.data());
+    ++count_.solves;
     X_.col(c) = -work_;
   }
   S_.setZero();
@@ -280,6 +283,7 @@ void LineDynamics::refresh_tangent() {
 }
 
 void LineDynamics::trial() {
+  ++count_.trials;
   if (fresh_) {
     predict();
     update_waves();
@@ -320,6 +324,7 @@ void LineDynamics::trial() {
     }
     dy_ = R_;
     F_.solve(dy_.data());
+    ++count_.solves;
     y_ -= dy_;
     prev = nrm;
     ++last_iterations_;

@@ -201,6 +201,12 @@ class LineDynamics {
   int last_iterations() const { return last_iterations_; }
   int total_iterations() const { return total_iterations_; }
   int factorisations() const { return factorisations_; }
+  /// Work counters since construction (not part of the checkpoint): trial() calls, residual
+  /// assemblies (with and without tangent), tangent assemblies, band solves (profiling, benches).
+  struct WorkCounters {
+    long trials = 0, assemblies = 0, tangents = 0, solves = 0;
+  };
+  const WorkCounters& work_counters() const { return count_; }
   const LineModel& model() const { return model_; }
   /// Morison load per unstretched length [N/m] at arc length s of the committed state at t (waves and
   /// current; line_dynamic_element.hpp morison_load).
@@ -257,6 +263,7 @@ class LineDynamics {
   void attach_condense() const;
   std::shared_ptr<AttachData> attach_;          ///< attachment nodes (null: none)
   int last_iterations_ = 0, total_iterations_ = 0, factorisations_ = 0;
+  mutable WorkCounters count_;
   // Events (line_dynamics_events.cpp): released / sliding ends.
   bool released_[2] = {false, false}, sliding_[2] = {false, false};
   double slide_z0_[2] = {0.0, 0.0};  ///< latch height of a sliding end [m]

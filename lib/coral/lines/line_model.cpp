@@ -32,6 +32,18 @@ Vec3 Current::velocity(double z, Vec3* dvdz) const {
   return (speed[j - 1] + slope * (d - d0)) * e;
 }
 
+double Current::speed_at(double z) const {
+  if (depth.empty() || z > 0.0) return 0.0;
+  const double d = -z;
+  if (d <= depth.front()) return speed.front();
+  if (d >= depth.back()) return speed.back();
+  const auto it = std::upper_bound(depth.begin(), depth.end(), d);
+  const size_t j = static_cast<size_t>(it - depth.begin());
+  const double d0 = depth[j - 1], d1 = depth[j];
+  const double slope = (speed[j] - speed[j - 1]) / (d1 - d0);
+  return speed[j - 1] + slope * (d - d0);
+}
+
 double Attachment::vertical_force(double rho, double g, double z) const {
   if (net_force) return *net_force;
   return -mass * g + (z < 0.0 ? rho * g * volume : 0.0);

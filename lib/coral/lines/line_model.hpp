@@ -87,6 +87,8 @@ struct Current {
   bool defined() const { return !depth.empty(); }
   /// Velocity at height z [m] (z ≤ 0 in water) and its derivative d V / d z.
   Vec3 velocity(double z, Vec3* dvdz = nullptr) const;
+  /// Speed at height z [m/s] (the profile only; velocity = speed · (cos, sin, 0) of the heading).
+  double speed_at(double z) const;
 };
 
 /// Point attachment (clump weight, buoy) at arc length s from end A.

@@ -1,0 +1,131 @@
+// Fast kernels of the line step: the residual-only element kernel (dynamic_element without tangent,
+// linear terms precomputed) against the residual of the full kernel (the tangent path), and the
+// fixed-bandwidth (14) band substitutions against a dense solve.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "coral/lines/line_band.hpp"
+#include "coral/lines/line_dynamic_element.hpp"
+#include "coral/lines/line_statics.hpp"
+
+using namespace coral;
+using namespace coral::lines;
+
+namespace {
+
+/// Chain on a seabed with friction and damping, current, a clump weight, partly above the water.
+LineModel kernel_line() {
+  LineModel m;
+  m.name = "kernel";
+  LineType t;
+  t.name = "chain";
+  t.diameter = 0.12;
+  t.mass_per_length = 300.0;
+  t.displaced_area = 0.04;
+  t.ea = 6e8;
+  t.ei = 1e4;
+  t.cd = 2.4;
+  t.ca = 1.0;
+  t.cd_axial = 0.4;
+  t.ca_axial = 0.5;
+  m.types = {t};
+  m.segments = {{0, 300.0, 6}};
+  m.end_a = {LineEnd::Kind::kPinned, Vec3(-250.0, 0.0, -100.0), Vec3::UnitZ(), "anchor"};
+  m.end_b = {LineEnd::Kind::kPinned, Vec3(0.0, 0.0, 0.05), Vec3::UnitZ(), "top"};
+  m.seabed.enabled = true;
+  m.seabed.depth = 100.0;
+  m.seabed.stiffness = 1e5;
+  m.seabed.damping = 1e4;
+  m.seabed.friction = 0.5;
+  m.current.heading_rad = 0.3;
+  m.current.depth = {0.0, 50.0, 100.0};
+  m.current.speed = {1.2, 0.5, 0.1};
+  Attachment clump;
+  clump.s = 130.0;
+  clump.mass = 2e3;
+  clump.volume = 0.1;
+  m.attachments = {clump};
+  m.build();
+  return m;
+}
+
+}  // namespace
+
+TEST(LineKernels, ResidualKernelMatchesFullKernel) {
+  const LineModel m = kernel_line();
+  const StaticSolution st = solve_statics(m);
+  for (StretchLaw law : {StretchLaw::kHookean, StretchLaw::kGarrett}) {
+    for (double zeta : {0.0, 0.3}) {
+      DynamicEvalContext ctx;
+      ctx.model = &m;
+      ctx.static_model = &m;
+      ctx.stretch = law;
+      ctx.cm = 1.0 / (0.25 * 0.01);
+      ctx.cc = 0.5 / (0.25 * 0.1);
+      ctx.cache_seabed();
+      double worst = 0.0;
+      for (int e = 0; e < m.element_count(); ++e) {
+        const DynamicElementData d = make_dynamic_element_data(m, e, 1e-3, zeta);
+        double y[15], v[15], a[15], yref[15];
+        for (int k = 0; k < 15; ++k) {
+          // the static shape, pushed into the seabed and moving (so every term is active)
+          y[k] = st.y[8 * e + k] + 0.05 * std::sin(1.0 + 3.0 * k + e);
+          v[k] = 0.4 * std::cos(2.0 + k + 0.5 * e);
+          a[k] = 0.3 * std::sin(0.5 + 2.0 * k - e);
+          yref[k] = st.y[8 * e + k] + 0.02 * std::cos(k + e);
+        }
+        Vec3 uw[kGaussPoints], duw[kGaussPoints];
+        for (int g = 0; g < kGaussPoints; ++g) {
+          uw[g] = Vec3(0.5 + 0.1 * g, -0.2, 0.1 * std::sin(g));
+          duw[g] = Vec3(-0.1, 0.3 * g, 0.05);
+        }
+        for (bool waves : {false, true}) {
+          Vec15 R_fast, R_full;
+          Mat15 K;
+          dynamic_element_residual(ctx, d, y, v, a, yref, waves ? uw : nullptr, waves ? duw : nullptr, R_fast);
+          dynamic_element(ctx, d, y, v, a, yref, waves ? uw : nullptr, waves ? duw : nullptr, R_full, &K);
+          const double scale = std::max(1.0, R_full.cwiseAbs().maxCoeff());
+          const double err = (R_fast - R_full).cwiseAbs().maxCoeff() / scale;
+          worst = std::max(worst, err);
+          EXPECT_LT(err, 1e-12) << "element " << e << " law " << static_cast<int>(law) << " zeta " << zeta
+                                << " waves " << waves << ": residual kernel vs full kernel, relative max difference "
+                                << err << " (max |R| " << scale << ")";
+        }
+      }
+      std::printf("residual kernel vs full kernel (law %d, zeta %.1f): worst relative difference %.3g\n",
+                  static_cast<int>(law), zeta, worst);
+    }
+  }
+}
+
+TEST(LineKernels, FixedBandwidthSolveMatchesDense) {
+  for (int n : {20, 29, 30, 167}) {
+    const int kb = 14;
+    BandMatrix A(n, kb, kb);
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = std::max(0, i - kb); j <= std::min(n - 1, i + kb); ++j) {
+        const double v = (i == j) ? 20.0 + i : std::sin(1.0 + i * 7.0 + j * 3.0);
+        A(i, j) = v;
+        D(i, j) = v;
+      }
+    Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+    const Eigen::VectorXd x_ref = D.partialPivLu().solve(b);
+    ASSERT_EQ(A.factor(), -1);
+    Eigen::VectorXd x = b;
+    A.solve(x.data());
+    const double err = (x - x_ref).cwiseAbs().maxCoeff();
+    EXPECT_LT(err, 1e-12) << "n = " << n << ": fixed-bandwidth band solve vs dense LU, max error " << err;
+    // Writing an entry of the factors (as a checkpoint restore does) must refresh the kept
+    // reciprocal pivots: doubling U(0, 0) halves x_0 and leaves the other unknowns (the backward
+    // substitution ends with row 0; L is unchanged).
+    BandMatrix B(n, kb, kb);
+    B.assign(A);
+    B(0, 0) = 2.0 * A(0, 0);
+    Eigen::VectorXd y = b;
+    B.solve(y.data());
+    EXPECT_NEAR(y[0], 0.5 * x[0], 1e-14 * std::abs(x[0])) << "n = " << n << ": a changed pivot was not used";
+    EXPECT_LT((y.tail(n - 1) - x.tail(n - 1)).cwiseAbs().maxCoeff(), 1e-15) << "n = " << n;
+  }
+}
