@@ -360,6 +360,7 @@ report::Panel acceleration_panel(const std::vector<Storm>& st) {
   v.series.push_back(coloured(series("Yang coupled", st, P, [&](const Storm& s) { return value(ref(s), "coupled_v"); }), blue));
   v.series.push_back(coloured(series("Yang API revised", st, P, [&](const Storm& s) { return value(ref(s), "revised_v"); }), orange));
   v.series.push_back(coloured(series("Yang API-4F", st, P, [&](const Storm& s) { return value(ref(s), "api4f_v"); }), green));
+  h.legend = v.legend = report::LegendPosition::kTopLeft;
   p.figures = {h, v};
   return p;
 }
