@@ -9,6 +9,13 @@
 //                  through coral-qtf's synthesis, hydrostatics from C) + Morison drag members
 //   --case morison templates/seed_spar.yaml: Morison members for inertia and drag, linear hydrostatics
 // The template's equivalent mooring matrix (A8) is replaced by the lines (heave term kept).
+// The case: WAMIT-type hull (convolution radiation, first-order excitation, Newman second-
+// order slow drift), wind (API spectrum on the topsides area), current (on the hull's drag members
+// and, since this change, on the lines), 9 mooring lines + 8 risers of ~20 elements.
+// 3-hour 100-year storm (doc/drafts/sim-performance.md): with --tensioner-risers the Morison hull
+// completes at dt 0.2 s; the WAMIT hull does not (a fast, growing pitch-surge oscillation with the
+// riser tensions rising to ~10 MN after 4,700-6,200 s, then a line Newton failure), with EI = 0 or
+// the riser's EI in the soft segment, dt 0.1 or 0.2 s, with or without riser axial damping.
 // Prints the build time, the wall and thread-CPU (CLOCK_THREAD_CPUTIME_ID) time of the time loop
 // and their real-time factors, Newton iterations per step, and the motions; --accuracy repeats the
 // run at dt/2 and prints the max / RMS difference of surge, heave, pitch and the fairlead tension of
@@ -17,7 +24,11 @@
 // usage: bench_sim_spar [--case wamit|morison] [--duration S] [--dt S] [--sea-state NAME]
 //                       [--components N] [--no-lines] [--no-risers] [--riser-full-newton]
 //                       [--tensioner-risers] [--riser-axial-damping Z] [--tolerance TOL]
-//                       [--set key=value] [--accuracy] [--series FILE]
+//                       [--set key=value] [--accuracy] [--series FILE] [--line-tolerance TOL]
+//                       [--line-waves] [--no-line-current]
+// The lines carry the sea state's current profile (drag) by default; --line-waves adds the Airy
+// kinematics of the realisation (coral-sim gives its lines both). A run that fails keeps its
+// series (--series) and exits with 2.
 //   (--benchmark_* options are ignored)
 #include <chrono>
 #include <cmath>
@@ -39,8 +50,9 @@ namespace {
 
 constexpr double kDepth = 914.4;
 
-lines::LineModel mooring_line(double heading_deg, const Vec3& fairlead) {
+lines::LineModel mooring_line(double heading_deg, const Vec3& fairlead, const lines::Current& current) {
   lines::LineModel m;
+  m.current = current;
   const double rho = 1025.0;
   lines::LineType chain, wire;
   chain.name = "chain";
@@ -80,8 +92,9 @@ lines::LineModel mooring_line(double heading_deg, const Vec3& fairlead) {
 /// follows the hull offset and heave as with a tensioner (the 8 segments give the 6.06 MN/m heave
 /// stiffness of A8); false: the whole riser is steel (EA 8e9 N) pinned at both ends (its tension
 /// then grows by ~10.7 MN per metre of set-up or stretch: tens of MN at 80 m offset).
-lines::LineModel riser(int k, const Vec3& top, bool tensioner) {
+lines::LineModel riser(int k, const Vec3& top, bool tensioner, const lines::Current& current) {
   lines::LineModel m;
+  m.current = current;
   lines::LineType t;
   t.name = "riser";
   t.diameter = 0.27;
@@ -93,9 +106,17 @@ lines::LineModel riser(int k, const Vec3& top, bool tensioner) {
   t.ca = 1.0;
   lines::LineType soft = t;
   soft.name = "tensioner";
-  soft.ei = 0.0;
+  // The soft segment stands for the tensioner's AXIAL compliance only: the riser is steel through
+  // the keel guide, so the segment keeps the riser's bending stiffness. (With EI = 0 the 10 m
+  // segment is a cable hinge between the keel pin and the steel riser; the first 3-hour storm with
+  // it (dt 0.1 s) blew up at 4,830-4,880 s in a fast hull pitch / riser-top oscillation.)
   constexpr double kSoftLength = 10.0, kTension = 2.5e6;
   soft.ea = 757.75e3 * kSoftLength;
+  // Breaking loads, used only by the statics' reachability check (which otherwise assumes 0.1 EA,
+  // 0.76 MN for the soft segment: less than the 2.5 MN pretension): a steel riser of this size
+  // and a tensioner's capacity, both 10 MN.
+  t.mbl = 1.0e7;
+  soft.mbl = 1.0e7;
   m.types = {t, soft};
   m.name = "riser_" + std::to_string(k + 1);
   const Vec3 bottom(top.x(), top.y(), -kDepth);
@@ -120,14 +141,18 @@ struct RunOptions {
   bool risers = true;
   bool riser_full_newton = false;
   bool tensioners = false;         ///< risers with the soft tensioner segment (default: steel pinned to the keel)
+  bool line_current = true;        ///< the sea state's current profile on the lines (drag)
+  bool line_waves = false;         ///< Airy kinematics of the realisation on the lines (as coral-sim does)
   double riser_axial_damping = 0.0;  ///< axial damping ratio of the risers (lines::DynamicOptions)  ///< risers: full Newton (default: modified Newton as the mooring lines)
   double body_tolerance = 0.0;     ///< simulator Newton tolerance [m | rad] (0: the case's)
+  double line_tolerance = 0.0;     ///< lines' scaled Newton tolerance (0: lines::DynamicOptions' 1e-8)
   std::vector<std::string> set;    ///< extra case overrides (--set key=value)
 };
 
 /// Sampled channels of one run (every step): surge [m], heave [m], pitch [deg], fairlead tension [N].
 struct Series {
-  std::vector<double> t, surge, heave, pitch, tension;
+  std::vector<double> t, surge, heave, pitch, tension, riser;  ///< riser: riser_1 top tension [N]
+  std::string error;  ///< the failure of a run that stopped early (empty: completed)
 };
 
 double thread_cpu() {
@@ -140,7 +165,8 @@ Series run(const RunOptions& ro) {
   const bool wamit = ro.hull == "wamit";
   const std::string path = std::string(CORAL_SOURCE_DIR) + (wamit ? "/templates/seed_spar_wamit.yaml" : "/templates/seed_spar.yaml");
   // A8's equivalent matrix is replaced by the lines; its heave term (the TTR tensioners) stays
-  // unless the risers carry the soft tensioner segment (--tensioner-risers, not yet measured)
+  // unless the risers carry the soft tensioner segment (--tensioner-risers: then the 8 soft
+  // segments give that heave stiffness themselves)
   std::vector<std::string> set{std::string("bodies[0].linear_stiffness=[[0,0,0,0,0,0],[0,0,0,0,0,0],[0,0,") +
                                (ro.tensioners ? "0" : "6.062e6") + ",0,0,0],[0,0,0,0,0,0],[0,0,0,0,0,0],[0,0,0,0,0,0]]"};
   set.insert(set.end(), ro.set.begin(), ro.set.end());
@@ -179,16 +205,38 @@ Series run(const RunOptions& ro) {
   const auto b0 = std::chrono::steady_clock::now();
   app::SimModel model = app::build_sim_model(c, time, mo);
   sim::Simulator& s = *model.simulator;
+  std::vector<const sim::LineCoupling*> couplings;
   if (ro.lines) {
     lines::DynamicOptions dopt;
     dopt.dt = ro.dt;
     dopt.reuse_tangent = true;
+    if (ro.line_tolerance > 0.0) dopt.tolerance = ro.line_tolerance;
+    // The sea state's current profile on the lines (drag on the relative velocity), as coral-sim's
+    // case -> line glue sets it (apps/common/line_model_build.cpp).
+    lines::Current current;
+    for (const io::SeaStateSpec& ss : c.sea_states)
+      if (ss.name == ro.sea && ro.line_current && ss.current.defined()) {
+        current.heading_rad = ss.current.heading_deg * kDegToRad;
+        current.depth = ss.current.depth;
+        current.speed = ss.current.speed;
+      }
+    // Waves on the lines (--line-waves): the Airy kinematics of the same realisation, ramped like
+    // the body loads, as coral-sim gives its lines (apps/common/sim_model_build.cpp).
+    std::shared_ptr<const lines::WaveField> waves;
+    if (ro.line_waves && !model.waves.empty())
+      waves = std::make_shared<sim::RampedWaveField>(
+          std::make_shared<lines::AiryWaveField>(model.waves, c.environment.water_depth), time.ramp);
+    auto add = [&](std::unique_ptr<sim::LineCoupling> lc) {
+      if (waves) lc->set_wave_field(waves);
+      couplings.push_back(lc.get());
+      s.add_coupling(std::move(lc));
+    };
     for (int i = 0; i < 9; ++i) {
       const double hd = 120.0 * (i / 3) + 5.0 * (i % 3 - 1);
       const double h = hd * kDegToRad;
       const Vec3 p(14.3 * std::cos(h), 14.3 * std::sin(h), -60.0);
-      s.add_coupling(std::make_unique<sim::LineCoupling>(mooring_line(hd, p), sim::Attachment{},
-                                                         sim::Attachment{0, p}, dopt, lines::StaticOptions{}, 0.0));
+      add(std::make_unique<sim::LineCoupling>(mooring_line(hd, p, current), sim::Attachment{}, sim::Attachment{0, p},
+                                              dopt, lines::StaticOptions{}, 0.0));
     }
     lines::DynamicOptions ropt = dopt;
     ropt.reuse_tangent = !ro.riser_full_newton;
@@ -196,8 +244,8 @@ Series run(const RunOptions& ro) {
     for (int k = 0; k < (ro.risers ? 8 : 0); ++k) {
       const double h = kTwoPi * k / 8.0;
       const Vec3 p(4.0 * std::cos(h), 4.0 * std::sin(h), -163.4);
-      s.add_coupling(std::make_unique<sim::LineCoupling>(riser(k, p, ro.tensioners), sim::Attachment{}, sim::Attachment{0, p},
-                                                         ropt, lines::StaticOptions{}, 0.0));
+      add(std::make_unique<sim::LineCoupling>(riser(k, p, ro.tensioners, current), sim::Attachment{},
+                                              sim::Attachment{0, p}, ropt, lines::StaticOptions{}, 0.0));
     }
   }
   const int static_it = s.solve_static();
@@ -206,13 +254,17 @@ Series run(const RunOptions& ro) {
   int tension = -1;
   for (size_t k = 0; k < s.channels().size(); ++k)
     if (s.channels()[k].name == "mooring_120.tension_b") tension = static_cast<int>(k);
+  int riser_t = -1;
+  for (size_t k = 0; k < s.channels().size(); ++k)
+    if (s.channels()[k].name == "riser_1.tension_b") riser_t = static_cast<int>(k);
   std::vector<double> row(s.channels().size());
   Series out;
   const auto nsteps = static_cast<size_t>(std::llround(ro.duration / ro.dt)) + 1;
-  for (auto* v : {&out.t, &out.surge, &out.heave, &out.pitch, &out.tension}) v->reserve(nsteps);
+  for (auto* v : {&out.t, &out.surge, &out.heave, &out.pitch, &out.tension, &out.riser}) v->reserve(nsteps);
   double max_surge = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu();
+  try {
   s.run(ro.duration, [&](const sim::Simulator& sim) {
     const Vec6& d = sim.body(0).displacement;
     max_surge = std::max(max_surge, std::abs(d[0]));
@@ -222,7 +274,11 @@ Series run(const RunOptions& ro) {
     out.heave.push_back(d[2]);
     out.pitch.push_back(d[4] / kDegToRad);
     out.tension.push_back(tension >= 0 ? row[static_cast<size_t>(tension)] : 0.0);
+    out.riser.push_back(riser_t >= 0 ? row[static_cast<size_t>(riser_t)] : 0.0);
   });
+  } catch (const std::exception& e) {  // keep what was simulated (--series) and report the failure
+    out.error = e.what();
+  }
   const double cpu = thread_cpu() - c0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   double load[3] = {0, 0, 0};
@@ -232,11 +288,29 @@ Series run(const RunOptions& ro) {
               ro.lines ? "9 mooring + 8 risers" : "none", ro.dt, ro.duration);
   for (const auto& n : model.notes) std::printf("  note: %s\n", n.c_str());
   std::printf("  build + statics %.2f s wall (%d static Newton iterations)\n", build, static_it);
+  if (!out.error.empty())
+    std::printf("  FAILED after %.1f s simulated: %s\n", out.t.empty() ? 0.0 : out.t.back(), out.error.c_str());
   std::printf("  time loop: CPU %.2f s (real-time factor %.1f x), wall %.2f s (%.1f x), load average %.2f\n", cpu,
-              ro.duration / cpu, wall, ro.duration / wall, load[0]);
+              s.time() / cpu, wall, s.time() / wall, load[0]);
   std::printf("  %ld steps, %.3f Newton iterations per step, %.1f us CPU per step\n", s.steps(),
               static_cast<double>(s.total_iterations()) / static_cast<double>(s.steps()),
               1e6 * cpu / static_cast<double>(s.steps()));
+  if (!couplings.empty()) {
+    // Line work per step (sums over the lines): trials, residual assemblies, tangents, band solves.
+    lines::LineDynamics::WorkCounters w;
+    long it = 0, fac = 0;
+    for (const sim::LineCoupling* lc : couplings) {
+      const auto& k = lc->dynamics().work_counters();
+      w.trials += k.trials, w.assemblies += k.assemblies, w.tangents += k.tangents, w.solves += k.solves;
+      it += lc->dynamics().total_iterations();
+      fac += lc->dynamics().factorisations();
+    }
+    const double per = 1.0 / (static_cast<double>(s.steps()) * static_cast<double>(couplings.size()));
+    std::printf("  per line and step: %.2f trials, %.2f Newton iterations, %.2f assemblies, %.3f tangents, %.3f "
+                "factorisations, %.2f band solves\n",
+                per * static_cast<double>(w.trials), per * static_cast<double>(it), per * static_cast<double>(w.assemblies),
+                per * static_cast<double>(w.tangents), per * static_cast<double>(fac), per * static_cast<double>(w.solves));
+  }
   std::printf("  max |surge| %.3f m, final offset (%.3f, %.3f, %.3f) m\n", max_surge, s.body(0).displacement[0],
               s.body(0).displacement[1], s.body(0).displacement[2]);
   return out;
@@ -279,10 +353,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--accuracy")) accuracy = true;
     else if (!std::strcmp(argv[i], "--no-risers")) ro.risers = false;
     else if (!std::strcmp(argv[i], "--tensioner-risers")) ro.tensioners = true;
+    else if (!std::strcmp(argv[i], "--line-waves")) ro.line_waves = true;
+    else if (!std::strcmp(argv[i], "--no-line-current")) ro.line_current = false;
     else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) ro.set.emplace_back(argv[++i]);
     else if (!std::strcmp(argv[i], "--riser-full-newton")) ro.riser_full_newton = true;
     else if (!std::strcmp(argv[i], "--riser-axial-damping") && i + 1 < argc) ro.riser_axial_damping = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--tolerance") && i + 1 < argc) ro.body_tolerance = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--line-tolerance") && i + 1 < argc) ro.line_tolerance = std::atof(argv[++i]);
   }
   if (ro.hull != "wamit" && ro.hull != "morison") {
     std::fprintf(stderr, "bench_sim_spar: --case must be wamit or morison\n");
@@ -291,18 +368,22 @@ int main(int argc, char** argv) {
   const Series a = run(ro);
   if (!series.empty()) {
     std::ofstream f(series);
-    f << "time,surge_m,heave_m,pitch_deg,tension_N\n";
+    f << "time,surge_m,heave_m,pitch_deg,tension_N,riser_1_tension_N\n";
     for (size_t k = 0; k < a.t.size(); ++k)
-      f << a.t[k] << ',' << a.surge[k] << ',' << a.heave[k] << ',' << a.pitch[k] << ',' << a.tension[k] << '\n';
+      f << a.t[k] << ',' << a.surge[k] << ',' << a.heave[k] << ',' << a.pitch[k] << ',' << a.tension[k] << ','
+        << a.riser[k] << '\n';
   }
+  if (!a.error.empty()) return 2;
   if (!accuracy) return 0;
   RunOptions half = ro;
   half.dt = 0.5 * ro.dt;
   const Series b = run(half);
+  if (!b.error.empty()) return 2;
   std::printf("accuracy of dt %.3f s vs dt %.3f s (t > 100 s):\n", ro.dt, half.dt);
   compare("surge", a.t, a.surge, b.surge);
   compare("heave", a.t, a.heave, b.heave);
   compare("pitch", a.t, a.pitch, b.pitch);
   compare("tension", a.t, a.tension, b.tension);
+  compare("riser_1", a.t, a.riser, b.riser);
   return 0;
 }
