@@ -172,3 +172,29 @@ TEST(SimLoadsRadiation, ConvolutionMatchesStateSpaceInFreeDecayBarge) {
   const double deg2 = 2.0 * kDegToRad;
   compare_decays(kBarge, "barge", {{0, 0.5}, {1, 0.5}, {2, 0.5}, {3, deg2}, {4, deg2}, {5, deg2}});
 }
+
+// bodies[].hydrodynamics.wamit.state_space_omega_max: a value sets the fit band of the state-space
+// option (note "fitted up to 4 rad/s (user"), `auto` keeps eq. (2) (hemisphere: 0.7 x 8.22 rad/s);
+// a value out of [0.001, 1000] rad/s is an InputError naming the key.
+TEST(SimLoadsRadiation, FitBandCaseKey) {
+  auto with_key = [](const std::string& value) {
+    std::string t = kHemisphere;
+    const std::string anchor = "hst_includes_weight: false}";
+    t.replace(t.find(anchor), anchor.size(), "hst_includes_weight: false, state_space_omega_max: " + value + "}");
+    return t;
+  };
+  auto band_note = [&](const std::string& value) {
+    const io::Case c = io::read_case(test::write_case("hemisphere_band", with_key(value)));
+    app::SimLoadOptions opt;
+    opt.radiation = app::SimLoadOptions::Radiation::kStateSpace;
+    const app::SimLoads loads = app::build_sim_loads(c, c.time, {}, opt);
+    for (const auto& n : loads.notes)
+      if (n.find("state-space model") != std::string::npos) return n;
+    return std::string();
+  };
+  const std::string user = band_note("4.0"), automatic = band_note("auto");
+  std::printf("key 4.0: %s\nkey auto: %s\n", user.c_str(), automatic.c_str());
+  EXPECT_NE(user.find("fitted up to 4 rad/s (user"), std::string::npos) << user;
+  EXPECT_NE(automatic.find("fitted up to 5.754 rad/s (negative damping"), std::string::npos) << automatic;
+  EXPECT_THROW(io::read_case(test::write_case("hemisphere_band_bad", with_key("-2"))), InputError);
+}
