@@ -18,9 +18,20 @@ bool on_line(const io::ConnectorNodeSpec& n) {
   return n.kind == io::ConnectorNodeSpec::Kind::kLineEnd || n.kind == io::ConnectorNodeSpec::Kind::kLineNode;
 }
 
-/// Static equilibrium of the case with an extra vertical force F [N] on body `b` (at its reference point).
-SimModel equilibrium(const io::Case& base, int b, double F) {
+/// Static equilibrium of the case with an extra vertical force F [N] on body `b` (at its reference point),
+/// in calm water: no waves and no wind; the steady current only of the sea state named by --sea-state
+/// (`current_of`, empty: none). The simulator's loads are taken at t0 with no ramp, so the sea state of
+/// analysis.time would otherwise enter with its instantaneous wave, wind and current loads at t = 0.
+SimModel equilibrium(const io::Case& base, int b, double F, const std::string& current_of) {
   io::Case c = base;
+  if (!current_of.empty() && c.sea_state_index(current_of) < 0)
+    throw InputError({"--sea-state", 0, ""}, "no sea state named '" + current_of + "'");
+  for (io::SeaStateSpec& ss : c.sea_states) {
+    ss.waves = io::WaveSpec{};
+    ss.wind = io::WindSpec{};
+    if (ss.name != current_of) ss.current = io::CurrentSpec{};
+  }
+  if (!current_of.empty()) c.time.sea_state = current_of;
   io::BodySpec& bs = c.bodies[static_cast<size_t>(b)];
   if (!bs.external_force) bs.external_force = io::ExternalForceSpec{};
   bs.external_force->force.z() += F;
@@ -61,7 +72,7 @@ void run_connector_statics(const io::Case& c, const CommonOptions& common, const
   if (opt.force.tail<3>() != Vec3::Zero() || opt.force.head<2>() != Eigen::Vector2d::Zero())
     throw InputError({"--force", 0, ""}, "with connectors on line nodes only a vertical force FZ is supported");
   io::OutputSet out(common.output_dir);
-  SimModel m = equilibrium(c, body, opt.force[2]);
+  SimModel m = equilibrium(c, body, opt.force[2], opt.sea_state);
   const sim::Simulator& s = *m.simulator;
   std::vector<double> v(s.channels().size());
   s.channel_values(v.data());
@@ -69,7 +80,8 @@ void run_connector_statics(const io::Case& c, const CommonOptions& common, const
   summary["case"] = c.name;
   summary["command"] = command_line(common);
   summary["method"] = "coupled static Newton of bodies, lines and connectors (sim::Simulator::solve_static); "
-                      "riser tops and guided nodes free; friction off";
+                      "riser tops and guided nodes free; friction off; calm water (no waves, no wind)" +
+                      std::string(opt.sea_state.empty() ? ", no current" : ", steady current of " + opt.sea_state);
   summary["static_iterations"] = static_cast<double>(m.static_iterations);
   summary["force_z_N"] = opt.force[2];
   io::Json jb = io::Json::array();
@@ -94,7 +106,7 @@ void run_connector_statics(const io::Case& c, const CommonOptions& common, const
     io::CsvWriter csv(out.open("heave_curve.csv"), header);
     for (int k = 0; k <= opt.steps; ++k) {
       const double F = opt.force[2] + opt.max_force * (2.0 * k / opt.steps - 1.0);
-      const SimModel mk = equilibrium(c, body, F);
+      const SimModel mk = equilibrium(c, body, F, opt.sea_state);
       std::vector<double> vk(mk.simulator->channels().size());
       mk.simulator->channel_values(vk.data());
       std::vector<io::CsvWriter::Cell> row{F};

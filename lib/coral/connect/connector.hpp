@@ -7,6 +7,7 @@
 /// Node perturbation: δ = (δp, δθ) — translation [m] of the node point and small rotation vector
 /// [rad] of its frame, both inertial axes, R ← exp(skew(δθ)) R. Loads are force [N] and moment
 /// about the node point [N m], inertial axes, acting ON the node.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,11 @@ class Connector {
   /// e.g. at the static equilibrium. Default: nothing — connectors whose rest geometry is fixed at
   /// construction (keel guide: offsets from the guide point; lifting line: absolute distance; beams).
   virtual void set_rest(const NodeState& /*a*/, const NodeState& /*b*/) {}
+  /// Checkpoint of the committed internal state (friction regime and anchor, lagged friction sign,
+  /// channel values of the last commit): save_state appends it, restore_state reads it back from the
+  /// front of `in` and advances `in` (ConfigError when it is missing). Default: no state.
+  virtual void save_state(std::vector<double>& /*out*/) const {}
+  virtual void restore_state(std::span<const double>& /*in*/) {}
   /// Output channels and their values at the last commit (same order).
   virtual std::vector<ConnectorChannel> channels() const { return {}; }
   virtual void channel_values(double* /*out*/) const {}

@@ -31,6 +31,17 @@ bool FrictionElement::commit(double /*t*/, const NodeState& a, const NodeState& 
   return changed;
 }
 
+void FrictionElement::save_state(std::vector<double>& out) const {
+  put_friction_state(out, state_);
+  out.insert(out.end(), last_, last_ + 3);
+}
+
+void FrictionElement::restore_state(std::span<const double>& in) {
+  const double* p = take_state(in, 7, name_);
+  state_ = get_friction_state(p);
+  std::copy(p + 4, p + 7, last_);
+}
+
 std::vector<ConnectorChannel> FrictionElement::channels() const {
   return {{name_ + ".slide", "m"}, {name_ + ".force", "N"}, {name_ + ".stuck", "-"}};
 }

@@ -8,6 +8,11 @@
 /// The first commit anchors the stuck element where it is. Switching happens only in commit(): slipping → stuck when v σ ≤ 0 (the relative velocity reached
 /// zero), anchor x_s = x; stuck → slipping when |k_s (x − x_s)| > μ_s N, σ = sign(x − x_s).
 #include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "coral/core/error.hpp"
 
 namespace coral::connect {
 
@@ -28,6 +33,27 @@ struct FrictionState {
   double anchor = 0.0;     ///< x_s [m]
   double direction = 0.0;  ///< σ
 };
+
+/// Checkpoint of a FrictionState: 4 values appended / read (checkpoint blocks of the connectors).
+inline void put_friction_state(std::vector<double>& out, const FrictionState& s) {
+  out.insert(out.end(), {s.initialised ? 1.0 : 0.0, s.stuck ? 1.0 : 0.0, s.anchor, s.direction});
+}
+inline FrictionState get_friction_state(const double* in) {
+  FrictionState s;
+  s.initialised = in[0] != 0.0;
+  s.stuck = in[1] != 0.0;
+  s.anchor = in[2];
+  s.direction = in[3];
+  return s;
+}
+
+/// Reads n values of a connector's checkpoint block (ConfigError naming the connector when short).
+inline const double* take_state(std::span<const double>& in, size_t n, const std::string& who) {
+  if (in.size() < n) throw ConfigError("checkpoint: the state of connector '" + who + "' is missing or truncated");
+  const double* p = in.data();
+  in = in.subspan(n);
+  return p;
+}
 
 /// Friction force f [N] on B along the axis and its partial derivatives.
 struct FrictionForce {

@@ -78,6 +78,18 @@ bool KeelGuide::commit(double /*t*/, const NodeState& a, const NodeState& b) {
   return changed;
 }
 
+void KeelGuide::save_state(std::vector<double>& out) const {
+  put_friction_state(out, state_);
+  out.insert(out.end(), last_, last_ + 5);
+}
+
+void KeelGuide::restore_state(std::span<const double>& in) {
+  const double* p = take_state(in, 9, name_);
+  state_ = trial_ = get_friction_state(p);
+  switched_ = false;
+  std::copy(p + 4, p + 9, last_);
+}
+
 std::vector<ConnectorChannel> KeelGuide::channels() const {
   return {{name_ + ".offset", "m"},
           {name_ + ".contact_force", "N"},

@@ -34,6 +34,8 @@ class KeelGuide final : public Connector {
   bool commit(double t, const NodeState& a, const NodeState& b) override;
   bool trial_regime(double t, const NodeState& a, const NodeState& b) override;
   void set_static(bool on) override { static_ = on; }
+  void save_state(std::vector<double>& out) const override;
+  void restore_state(std::span<const double>& in) override;
   std::vector<ConnectorChannel> channels() const override;
   void channel_values(double* out) const override;
   const FrictionState& friction_state() const { return state_; }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "coral/connect/contact_spring.hpp"
+#include "coral/connect/friction_law.hpp"
 #include "coral/core/error.hpp"
 
 namespace coral::connect {
@@ -94,6 +95,17 @@ bool Tensioner::commit(double t, const NodeState& a, const NodeState& b) {
   last_[6] = ax.stopper;
   last_[7] = ax.stopper != 0.0 ? 1.0 : 0.0;
   return p_.friction > 0.0 && p_.friction_width <= 0.0 && sigma_ != sigma_old;
+}
+
+void Tensioner::save_state(std::vector<double>& out) const {
+  out.push_back(sigma_);
+  out.insert(out.end(), last_, last_ + 8);
+}
+
+void Tensioner::restore_state(std::span<const double>& in) {
+  const double* p = take_state(in, 9, name_);
+  sigma_ = p[0];
+  std::copy(p + 1, p + 9, last_);
 }
 
 std::vector<ConnectorChannel> Tensioner::channels() const {

@@ -48,6 +48,8 @@ class Tensioner final : public Connector {
   const std::string& name() const override { return name_; }
   void evaluate(double t, const NodeState& a, const NodeState& b, ConnectorLoad& load) const override;
   bool commit(double t, const NodeState& a, const NodeState& b) override;
+  void save_state(std::vector<double>& out) const override;
+  void restore_state(std::span<const double>& in) override;
   std::vector<ConnectorChannel> channels() const override;
   void channel_values(double* out) const override;
   const TensionerParams& params() const { return p_; }

@@ -8,6 +8,7 @@
 #include "coral/core/error.hpp"
 #include "coral/core/rotation.hpp"
 #include "coral/lines/mooring_system.hpp"
+#include "coral/lines/state_archive.hpp"
 
 namespace coral::sim {
 
@@ -16,6 +17,7 @@ using End = lines::LineDynamics::End;
 using Idx = Eigen::Index;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 constexpr double kNearConverged = 1e-6;  ///< [m] body-point change below which the nodes are iterated
+constexpr double kStateTag = 4.2e7 + 3;  ///< marks a ConnectorLineCoupling checkpoint block (format 2)
 }  // namespace
 
 ConnectorLineCoupling::ConnectorLineCoupling(lines::LineModel model, Attachment end_a, Attachment end_b,
@@ -280,7 +282,9 @@ void ConnectorLineCoupling::trial(double t, std::span<const Vec3> x, bool static
     }
   }
   fresh_ = false;
-  const bool near = dxmax < kNearConverged;
+  // statics: the nodes are always iterated to their equilibrium, so that the force returned for a pose
+  // does not depend on the trials before it (the static Newton's line search compares residuals)
+  const bool near = statics || dxmax < kNearConverged;
   for (int it = 0;; ++it) {
     evaluate_all(t, x, statics);
     if (!near || it >= copt_.max_node_iterations || dz_.cwiseAbs().maxCoeff() < copt_.node_tolerance) break;
@@ -350,39 +354,46 @@ void ConnectorLineCoupling::commit(bool statics) {
 }
 
 void ConnectorLineCoupling::save_state(std::vector<double>& out) const {
-  out.push_back(line_->time());
-  out.push_back(static_cast<double>(line_->y().size()));
-  out.insert(out.end(), line_->y().data(), line_->y().data() + line_->y().size());
-  out.insert(out.end(), line_->velocity().data(), line_->velocity().data() + line_->velocity().size());
-  out.insert(out.end(), line_->acceleration().data(), line_->acceleration().data() + line_->acceleration().size());
-  for (size_t p = 0; p < att_.size(); ++p) {
-    out.insert(out.end(), xn_[p].data(), xn_[p].data() + 3);
-    out.insert(out.end(), vn_[p].data(), vn_[p].data() + 3);
-  }
+  // Block: tag, the coupling's own state (static shape and end positions, committed hull points and
+  // their velocities, counters, last forces and tangent), the line's complete dynamic state
+  // (lines::LineDynamics::save_state) and every connector's committed state (friction regime and
+  // anchor, lagged sign, channel values). The line's tangent is refreshed at the committed state
+  // first, and again after a restore: its attachment-node rows and condensation (not part of the
+  // line's own block) are then rebuilt from the same state in both runs, so that the restarted run
+  // continues bit for bit.
+  auto& self = const_cast<ConnectorLineCoupling&>(*this);  // the writer only reads; the refresh is repeated on restore
+  self.line_->refresh_tangent();
+  out.push_back(kStateTag);
+  lines::StateArchive ar = lines::StateArchive::writer(out);
+  self.state_fields(ar);
+  line_->save_state(out);
+  for (const Conn& c : conn_) c.spec.connector->save_state(out);
+}
+
+void ConnectorLineCoupling::state_fields(lines::StateArchive& ar) {
+  ar(y_static_), ar(model_.end_a.position), ar(model_.end_b.position), ar(t_last_), ar(line_trials_),
+      ar(regime_switches_);
+  for (size_t p = 0; p < att_.size(); ++p) ar(xn_[p]), ar(vn_[p]), ar(force_[p]);
+  ar(tangent_);
 }
 
 void ConnectorLineCoupling::restore_state(std::span<const double>& in) {
-  if (in.size() < 2) throw ConfigError("checkpoint: line '" + model_.name + "' state missing");
-  const double t = in[0];
-  const size_t n = static_cast<size_t>(in[1]);
-  const size_t need = 2 + 3 * n + 6 * att_.size();
-  if (n != static_cast<size_t>(model_.unknown_count()) || in.size() < need)
-    throw ConfigError("checkpoint: line '" + model_.name + "' does not match the case");
-  const VecX y = Eigen::Map<const VecX>(in.data() + 2, static_cast<Idx>(n));
-  model_.end_a.position = y.segment<3>(lines::LineModel::r_index(0));
-  model_.end_b.position = y.segment<3>(lines::LineModel::r_index(model_.element_count()));
-  line_ = std::make_unique<lines::LineDynamics>(model_, y, dopt_, t);
-  setup_line(*line_);
-  if (waves_) line_->set_wave_field(waves_.get());
-  const double* q = in.data() + 2 + 3 * n;
-  for (size_t p = 0; p < att_.size(); ++p, q += 6) {
-    xn_[p] = Eigen::Map<const Vec3>(q);
-    vn_[p] = Eigen::Map<const Vec3>(q + 3);
-  }
+  if (in.empty() || in[0] != kStateTag)
+    throw ConfigError("checkpoint: line '" + model_.name + "' with connectors: no state of this version");
+  in = in.subspan(1);
+  lines::StateArchive ar = lines::StateArchive::reader(in, "line '" + model_.name + "'");
+  state_fields(ar);
+  if (y_static_.size() != model_.unknown_count())
+    throw ConfigError("checkpoint: line '" + model_.name + "' does not match the case (unknowns differ)");
+  in = in.subspan(ar.consumed());
+  sline_.reset();
+  line_->restore_state(in);  // in place: attachment nodes and wave field of this case are kept
+  line_->refresh_tangent();  // as in save_state
+  for (Conn& c : conn_) c.spec.connector->restore_state(in);
+  for (size_t u = 0; u < nodes_.size(); ++u) z_[u] = line_->y().segment<3>(lines::LineModel::r_index(nodes_[u].line_node));
   xprev_ = xn_;
   fresh_ = true;
   have_lin_ = false;
-  in = in.subspan(need);
 }
 
 std::vector<Channel> ConnectorLineCoupling::channels() const {

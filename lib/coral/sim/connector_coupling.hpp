@@ -39,6 +39,7 @@
 #include "coral/lines/line_dynamics.hpp"
 #include "coral/lines/line_statics.hpp"
 #include "coral/lines/line_waves.hpp"
+#include "coral/lines/state_archive.hpp"
 #include "coral/sim/coupling.hpp"
 
 namespace coral::sim {
@@ -117,6 +118,7 @@ class ConnectorLineCoupling final : public PointCoupling {
   };
 
   void setup_line(lines::LineDynamics& l) const;
+  void state_fields(lines::StateArchive& ar);
   lines::LineDynamics& static_line();
   void evaluate_all(double t, std::span<const Vec3> x, bool statics);
   void node_states(const Conn& c, std::span<const Vec3> x, bool statics, connect::NodeState& a,

@@ -99,6 +99,8 @@ void Simulator::save_checkpoint(const std::filesystem::path& path) const {
     blocks.emplace_back();
     c->save_state(blocks.back());
   }
+  blocks.emplace_back();  // the committed internal states of the body-point connectors (friction regimes, channels)
+  for (const auto& cl : connectors_) cl->connector->save_state(blocks.back());
   const std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
@@ -139,7 +141,7 @@ void Simulator::load_checkpoint(const std::filesystem::path& path) {
     if (!f) throw InputError({path.string(), 0, "--restart"}, "truncated checkpoint");
   }
   const size_t expect = 2 + loads_.size() + couplings_.size();
-  if (blocks.size() != expect || blocks[0].size() != 8 || blocks[0][2] != opt_.dt ||
+  if ((blocks.size() != expect && blocks.size() != expect + 1) || blocks[0].size() != 8 || blocks[0][2] != opt_.dt ||
       blocks[0][3] != static_cast<double>(bodies_.size()) || blocks[0][4] != static_cast<double>(loads_.size()) ||
       blocks[0][5] != static_cast<double>(couplings_.size()) || blocks[0][6] != static_cast<double>(connectors_.size()))
     throw InputError({path.string(), 0, "--restart"},
@@ -164,6 +166,12 @@ void Simulator::load_checkpoint(const std::filesystem::path& path) {
     BodyData& d = data_[i];
     const RigidBody& b = bodies_[i];
     reference_point_state(b, d.R, d.xg, d.vg, d.ag, d.w, d.alpha, state_[i]);
+  }
+  if (blocks.size() == expect + 1) {  // connector states present: restored as committed, no re-commit
+    std::span<const double> s(blocks[expect]);
+    for (const auto& cl : connectors_) cl->connector->restore_state(s);
+    initialised_ = true;
+    return;
   }
   if (!connectors_.empty())
     log::warning("checkpoint: connector internal states (friction anchors, contact flags) are not in the checkpoint; "
