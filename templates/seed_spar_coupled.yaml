@@ -31,10 +31,12 @@
 #   tensioners connectors[0..7] = ttr1_tensioner .. ttr8_tensioner: hydro-pneumatic, T0 = 5248.9 kN,
 #            z0 = 25 ft, n = 1.1 (C4-5), friction 0.025 (the dissertation's mu), stroke limits
 #            +-12.5 ft with a stopper spring; model: linear is 757.75 kN/m + 518.1 kN s/m (C4-5).
-#            friction_width 0.05 m/s (C4-17): the regularisation width of the Coulomb friction must
+#            friction_width 0.1 m/s (C4-17): the regularisation width of the Coulomb friction must
 #            be resolved by the 0.1 s step; with the 0.01 m/s default the coupled Newton cycles at
-#            stroke reversals (the 100yr run stopped at 63.8 s); 0.05 m/s keeps the friction work
-#            per cycle within 2 % of Coulomb friction for stroke-velocity amplitudes above 0.5 m/s.
+#            stroke reversals (the 100yr run stopped at 63.8 s), with 0.05 m/s the 1000yr nonlinear
+#            run stopped at 335 s; 0.1 m/s runs all three storms. Cost: the friction work per cycle
+#            is 98 % of Coulomb friction at a stroke-velocity amplitude of 1 m/s, 95 % at 0.5 m/s,
+#            81 % at 0.2 m/s (doc/drafts/connectors-robustness.md).
 #   keel guides connectors[8..15] = ttr1_keel .. ttr8_keel: no gap, contact stiffness 1e8 N/m
 #            (assumed), stick-slip friction mu_d 0.3 / mu_s 0.5 with no preload (dissertation §4.5).
 #   sea states 10yr / 100yr / 1000yr of table 4.5 (JONSWAP, API wind, current profiles), collinear, 0 deg.
@@ -238,35 +240,35 @@ lines:
 connectors:                     # [0..7] tensioners (the study switches their model), [8..15] keel guides
   - {name: ttr1_tensioner, type: tensioner, body: spar, point: [3.239, 3.239, 20.0], axis: [0, 0, 1], line: ttr1,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr2_tensioner, type: tensioner, body: spar, point: [0, 4.58, 20.0], axis: [0, 0, 1], line: ttr2,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr3_tensioner, type: tensioner, body: spar, point: [-3.239, 3.239, 20.0], axis: [0, 0, 1], line: ttr3,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr4_tensioner, type: tensioner, body: spar, point: [-4.58, 0, 20.0], axis: [0, 0, 1], line: ttr4,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr5_tensioner, type: tensioner, body: spar, point: [-3.239, -3.239, 20.0], axis: [0, 0, 1], line: ttr5,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr6_tensioner, type: tensioner, body: spar, point: [0, -4.58, 20.0], axis: [0, 0, 1], line: ttr6,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr7_tensioner, type: tensioner, body: spar, point: [3.239, -3.239, 20.0], axis: [0, 0, 1], line: ttr7,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr8_tensioner, type: tensioner, body: spar, point: [4.58, 0, 20.0], axis: [0, 0, 1], line: ttr8,
      model: nonlinear, nominal_tension: "5248.9 kN", accumulator_length: "25 ft", gas_exponent: 1.1, count: 1,
-     friction: 0.025, friction_width: 0.05, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
+     friction: 0.025, friction_width: 0.1, stroke_limits: ["-12.5 ft", "12.5 ft"], stopper: {law: linear, stiffness: 1.0e9},
      linear: {stiffness: 757.75e3, damping: 518.1e3}}
   - {name: ttr1_keel, type: keel_guide, body: spar, point: [3.239, 3.239, -163.4], line: ttr1, at: 750.531,
      gap: 0.0, stiffness: 1.0e8, preload: 0, mu: 0.3, mu_static: 0.5, friction_model: stick-slip}
