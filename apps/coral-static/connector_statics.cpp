@@ -116,6 +116,7 @@ void run_connector_statics(const io::Case& c, const CommonOptions& common, const
     }
   }
   out.open("equilibrium.json") << summary.dump(2) << "\n";
+  out.open("summary.json") << summary.dump(2) << "\n";  // the same: what coral-report waits for
   out.commit();
 }
 

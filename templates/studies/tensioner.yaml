@@ -3,7 +3,7 @@
 #   coral-report templates/studies/tensioner.yaml -o tensioner_study
 # (templates/studies/tensioner_demo.yaml is the same study at a reduced duration, for `make demo`).
 #
-# Variants (2 + 6 = 8), all on one base case so that compared variants share their wave and
+# Variants (2 + 2 + 6 = 10), all on one base case so that compared variants share their wave and
 # wind seeds (analysis.time.seed below, the same for every storm variant):
 #   decay-linear, decay-nonlinear        coral-decay free-decay tests (table 4.4, fig. 4.9)
 #   storm-<model>-<hurricane>            coral-sim 3-hour storms, model linear|nonlinear,
@@ -25,8 +25,8 @@
 #   coral-decay writes natural_periods.csv (body,dof,period_s,damping_ratio,...) and summary.json.
 # Data choices: doc/case-studies.md C4-4 (water plane), C4-5 (z0 = 25 ft, n = 1.1 reproduce the
 # 757.75 kN/m linear stiffness), C4-6 (heave added mass), C4-7 (surge period).
-# Not in the study yet: the static heave test curves (figs. 4.4-4.5: force vs heave, stroke vs riser
-# tension), which need coral-static with tensioners on riser nodes (in progress).
+#   heave-<model>                        coral-static --heave-curve: calm-water static heave test from
+#                                        -50 to +50 MN (figs. 4.4-4.5: force vs heave, stroke vs riser tension)
 coral_study: 1
 name: tensioner
 title: "Seed spar: linear vs nonlinear hydro-pneumatic tensioner (Yang 2009, ch. 4)"
@@ -37,7 +37,6 @@ description: >-
   3 hours with the same wave and wind seeds. Open data gaps: doc/case-studies.md C4-7, C4-11.
 base_case: ../seed_spar_coupled.yaml
 tool: coral-sim
-arguments: [--no-plots]
 set:                                   # for every variant
   analysis.time.duration: 10800        # [s] 3-hour storms
   analysis.time.ramp: 200              # [s] excluded from the statistics
@@ -46,6 +45,7 @@ set:                                   # for every variant
 variants:
   - name: decay-{model}
     tool: coral-decay
+    arguments: [--no-plots]
     set:
       "connectors[8].mu": 0              # C4-15: no keel-guide friction in the decay tests (§ 4.5)
       "connectors[8].mu_static": 0
@@ -90,13 +90,28 @@ variants:
             "connectors[6].model": nonlinear
             "connectors[7].model": nonlinear
   - name: storm-{model}-{hurricane}
+    arguments: [--no-plots]
     set:
       analysis.time.sea_state: "{hurricane}"
     matrix:
       model: *models
       hurricane: [10yr, 100yr, 1000yr]
+  - name: heave-{model}               # static heave test (figs. 4.4-4.5): calm water, vertical force on the hull
+    tool: coral-static                 # from -50 to +50 MN in 10 MN steps (heave_curve.csv)
+    arguments: [--heave-curve, --max-force, "5e7", --steps, "10"]
+    matrix:
+      model: *models
 
 quantities:
+  # --- static heave test (figs. 4.4-4.5): heave_curve.csv of coral-static
+  - {name: heave_m20, label: Heave at -20 MN, unit: m, from: heave_curve.csv, select: {force_N: -20000000},
+     column: spar.heave_m, precision: 4, variants: "heave-*"}
+  - {name: heave_p20, label: Heave at +20 MN, unit: m, from: heave_curve.csv, select: {force_N: 20000000},
+     column: spar.heave_m, precision: 4, variants: "heave-*"}
+  - {name: stroke_m50, label: Stroke at -50 MN, unit: m, from: heave_curve.csv, select: {force_N: -50000000},
+     column: ttr1_tensioner.stroke_m, precision: 4, variants: "heave-*"}
+  - {name: stroke_p50, label: Stroke at +50 MN, unit: m, from: heave_curve.csv, select: {force_N: 50000000},
+     column: ttr1_tensioner.stroke_m, precision: 4, variants: "heave-*"}
   # --- free decay (table 4.4)
   - {name: tn_surge, label: Surge period, unit: s, from: natural_periods.csv, select: {dof: surge}, column: period_s,
      variants: "decay-*"}
@@ -135,6 +150,11 @@ quantities:
      select: {channel: ttr1_tensioner.riser_tension}, column: std, scale: 0.001, variants: "storm-*"}
 
 tables:
+  - name: heave_test
+    title: "Static heave test, nonlinear vs linear tensioner (figs. 4.4-4.5)"
+    quantities: [heave_m20, heave_p20, stroke_m50, stroke_p50]
+    variants: "heave-*"
+    reference: heave-linear
   - name: decay
     title: "Natural periods and damping, nonlinear vs linear tensioner (table 4.4)"
     quantities: [tn_surge, tn_heave, tn_pitch, zeta_heave, zeta_pitch]
@@ -148,6 +168,13 @@ tables:
     reference: "storm-linear-{hurricane}"
 
 figures:
+  - {name: heave_curve, title: "Static heave test: hull heave vs vertical force (fig. 4.4)", from: heave_curve.csv,
+     x: force_N, x_scale: 1.0e-6, y: spar.heave_m, variants: "heave-*", xlabel: "Vertical force on the hull [MN]",
+     ylabel: "Heave [m]"}
+  - {name: stroke_tension_curve, title: "Static heave test: stroke vs riser top tension (fig. 4.5)",
+     from: heave_curve.csv, x: ttr1_tensioner.riser_tension_N, x_scale: 1.0e-3, y: ttr1_tensioner.stroke_m,
+     variants: "heave-*", xlabel: "Riser top tension [kN]", ylabel: "Stroke [m]", y_range: [-5, 5],
+     markers: [{y: 3.81, label: "up-stroke limit 12.5 ft"}, {y: -3.81, label: "down-stroke limit 12.5 ft"}]}
   - {name: decay_periods, type: bar, title: "Free-decay natural periods", quantities: [tn_heave, tn_pitch],
      variants: "decay-*", ylabel: "Period [s]"}
   - {name: decay_damping, type: bar, title: "Free-decay damping ratios", quantities: [zeta_heave, zeta_pitch],
