@@ -23,8 +23,9 @@ set:                                   # for every variant
   analysis.time.duration: 600          # [s] demo storms (full study: 10800)
   analysis.time.ramp: 100              # [s] excluded from the statistics and spectra
   analysis.time.seed: 1                # shared by all storms: compared variants see the same sea
-  analysis.time.dt: 0.125              # [s] demo step (base case: 0.1); 0.25 s stopped the 1000-year nonlinear
-                                       # storm at 450.75 s (riser ttr4 line Newton), 0.2 s does not divide the 0.5 s output
+  analysis.time.dt: 0.25               # [s] demo step (base case: 0.1). Open: the 1000-year nonlinear storm of
+                                       # this demo sea (100 components) stops at 451 s (riser ttr4 line Newton)
+                                       # at dt 0.25 s and at 0.125 s alike, so the step is not the cause
   analysis.time.wave_grid.n: 100       # demo wave components (base case: 200)
 
 variants:
