@@ -8,7 +8,8 @@
 #    templates/slurm_study_array.sh run against a stand-in sbatch;
 #  - a variant whose tool does not exist fails, the report says which and exits 2;
 #  - an interrupted study (SIGINT) keeps its finished variants and a second run does only the rest;
-#  - with chromium installed: headless render, every <img> loaded (data-broken-images="0"),
+#  - tests/support/report_check.py on both bundles: figures titled, axes labelled with units; with
+#    chromium installed, headless render of the cluster bundle, every <img> loaded (data-broken-images="0"),
 #    screenshot written. Without chromium this part prints SKIP (install: apt-get install chromium).
 source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-report"
@@ -34,64 +35,8 @@ done
 check "stiff case.yaml has the override" grep -q "9000000\|9.0e6\|9e+06" "$tmp/a/variants/stiff/case.yaml"
 check "heavy command has the override" grep -q "bodies\[0\].mass=45000 t" "$tmp/a/variants/heavy/command.txt"
 
-verify() {  # folder -> checks html/csv/summary agreement; prints OK lines or FAIL lines
-python3 - "$1" <<'PY'
-import csv, html.parser, json, sys, os
-d = sys.argv[1]
-s = json.load(open(os.path.join(d, "summary.json")))
-page = open(os.path.join(d, "report.html"), encoding="utf-8").read()
-bad = []
-class P(html.parser.HTMLParser):
-    def __init__(self):
-        super().__init__(); self.tables = {}; self.cur = None; self.row = None; self.cell = None; self.imgs = []; self.ext = []
-    def handle_starttag(self, tag, a):
-        a = dict(a)
-        if tag == "table" and "data-table" in a: self.cur = a["data-table"]; self.tables[self.cur] = []
-        elif tag == "tr" and self.cur is not None: self.row = []
-        elif tag == "td" and self.row is not None: self.cell = ""
-        elif tag == "img":
-            self.imgs.append(a.get("data-figure"))
-            if not a.get("src", "").startswith("data:image/png;base64,"): self.ext.append(a.get("src"))
-        elif tag in ("link", "script") and (a.get("href") or a.get("src")): self.ext.append(a.get("href") or a.get("src"))
-    def handle_endtag(self, tag):
-        if tag == "td" and self.cell is not None: self.row.append(self.cell.strip()); self.cell = None
-        elif tag == "tr" and self.row is not None:
-            if self.row: self.tables[self.cur].append(self.row)
-            self.row = None
-        elif tag == "table": self.cur = None
-    def handle_data(self, data):
-        if self.cell is not None: self.cell += data
-p = P(); p.feed(page)
-if p.ext: bad.append("report.html is not self-contained: " + str(p.ext))
-figs = [f["name"] for f in s["figures"]]
-if sorted(figs) != sorted(x for x in p.imgs if x): bad.append("figures %s vs embedded images %s" % (figs, p.imgs))
-for f in s["figures"]:
-    for k in ("png", "svg"):
-        if not os.path.getsize(os.path.join(d, f[k])): bad.append("empty " + f[k])
-n = 0
-for t in s["tables"]:
-    rows = p.tables.get(t["name"])
-    if rows is None or len(rows) != len(t["rows"]): bad.append("table %s: html rows %s" % (t["name"], rows)); continue
-    with open(os.path.join(d, t["csv"]), newline="") as fh: crow = list(csv.reader(fh))[1:]
-    off = 2 if t["reference"] else 1
-    for hr, cr, jr in zip(rows, crow, t["rows"]):
-        if hr[0] != jr["variant"] or cr[0] != jr["variant"]: bad.append("row name %s/%s/%s" % (hr[0], cr[0], jr["variant"]))
-        for k, v in enumerate(jr["values"]):
-            h, c = hr[off + k], cr[off + k]
-            if v is None:
-                if c != "" or h not in ("—", "n/a"): bad.append("%s/%s col %d: html %r csv %r json null" % (t["name"], jr["variant"], k, h, c))
-                continue
-            n += 1
-            if float(h) != v or float(c) != v:
-                bad.append("%s/%s col %d: html %s csv %s json %r" % (t["name"], jr["variant"], k, h, c, v))
-print("compared %d table numbers" % n)
-for b in bad: print("FAIL: " + b)
-sys.exit(1 if bad or n == 0 else 0)
-PY
-}
-verify "$tmp/a" > "$tmp/verify_a.log" 2>&1
-check "html/csv/summary numbers agree: $(cat "$tmp/verify_a.log")" test $? -eq 0
-grep -q "^compared 30 table numbers" "$tmp/verify_a.log" || { echo "FAIL: expected 30 table numbers: $(cat "$tmp/verify_a.log")"; fail=1; }
+# html/csv/summary.json agreement, figures, labels: tests/support/report_check.py (30 numbers: 3 variants x 10)
+report_check "$tmp/a" --study "$tmp/study.yaml" --allow-missing-values --numbers 30
 check "complete report" grep -q '"complete": true' "$tmp/a/summary.json"
 check "stiffer heave spring gives a shorter heave period" python3 -c "
 import json,sys; s=json.load(open('$tmp/a/summary.json')); q={v['name']:v['quantities'] for v in s['variants']}
@@ -125,8 +70,8 @@ check "--list-variants after the runs: all done" test "$("$tool" "$tmp/study.yam
 check "cluster path gives the same tables" python3 -c "
 import json,sys; a=json.load(open('$tmp/a/summary.json')); b=json.load(open('$tmp/b/summary.json'))
 sys.exit(0 if a['tables']==b['tables'] and len(a['figures'])==len(b['figures']) else 1)"
-verify "$tmp/b" > "$tmp/verify_b.log" 2>&1
-check "cluster bundle numbers agree: $(cat "$tmp/verify_b.log")" test $? -eq 0
+# the cluster bundle, also rendered in headless chromium (every image loaded, screenshot; SKIP without chromium)
+report_check "$tmp/b" --study "$tmp/study.yaml" --allow-missing-values --numbers 30 --chromium --window 1200x2400
 
 # --- 3b. templates/slurm_study_array.sh against a stand-in sbatch that runs the jobs in place
 mkdir -p "$tmp/fakebin"
@@ -147,7 +92,8 @@ SB
 chmod +x "$tmp/fakebin/sbatch"
 FAKE_SBATCH_LOG="$tmp/sbatch.log" CORAL_BIN="$bin" PATH="$tmp/fakebin:$PATH" \
   bash "$src/templates/slurm_study_array.sh" "$tmp/study.yaml" "$tmp/s" --partition=test > "$tmp/slurm.out" 2>&1
-check "slurm script: exit 0 ($(cat "$tmp/slurm.out"))" test $? -eq 0
+rc=$?
+check "slurm script: exit code $rc, expected 0 ($(cat "$tmp/slurm.out"))" test $rc -eq 0
 check "slurm script: array of 3 tasks" grep -q -- "--array=1-3" "$tmp/sbatch.log"
 check "slurm script: collect after the array" grep -q -- "--dependency=afterany:101" "$tmp/sbatch.log"
 check "slurm script: extra sbatch options passed" test "$(grep -c -- "--partition=test" "$tmp/sbatch.log")" -eq 2
@@ -210,23 +156,6 @@ rc=$?
 check "resumed: exit code $rc (expected 0): $(tail -2 "$tmp/slow2.log")" test $rc -eq 0
 check "resumed: only the interrupted variants ran" grep -q "2 to run, 2 unchanged" "$tmp/slow/study.log"
 check "resumed: complete report" grep -q '"complete": true' "$tmp/slow/summary.json"
-
-# --- 6. headless rendering (needs chromium)
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then
-  echo "SKIP: chromium not installed: headless render check not run (apt-get install chromium)"
-else
-  flags=(--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run --hide-scrollbars
-         --virtual-time-budget=3000 --user-data-dir="$tmp/chrome")
-  timeout 20 "$browser" "${flags[@]}" --dump-dom "file://$tmp/b/report.html" > "$tmp/dom.html" 2> "$tmp/chrome.log"
-  check "chromium dump-dom ran" test -s "$tmp/dom.html"
-  check "chromium: 2 images, none broken ($(grep -o 'data-images="[0-9]*"\|data-broken-images="[0-9]*"' "$tmp/dom.html" | tr '\n' ' '))" \
-    grep -q 'data-images="2" data-broken-images="0"' "$tmp/dom.html"
-  timeout 20 "$browser" "${flags[@]}" --window-size=1200,2400 --screenshot="$tmp/shot.png" "file://$tmp/b/report.html" \
-    >> "$tmp/chrome.log" 2>&1
-  check "chromium screenshot written" test -s "$tmp/shot.png"
-  [ -n "${CORAL_KEEP_SCREENSHOT:-}" ] && cp "$tmp/shot.png" "$CORAL_KEEP_SCREENSHOT"
-fi
 
 if [ $fail -eq 0 ]; then echo "coral_report: all checks passed"; fi
 exit $fail

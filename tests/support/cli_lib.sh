@@ -23,3 +23,15 @@ within() {
   awk -v a="$1" -v b="$2" -v r="${3:-0.01}" \
     'BEGIN { d = (a - b) / b; if (d < 0) d = -d; exit !(d < r) }'
 }
+
+# report_check <bundle> [options]: tests/support/report_check.py on a coral-report bundle (options and
+# checks: see that file); prints its ok/FAIL/SKIP lines and sets fail=1 when one fails.
+report_check() {
+  local log
+  log=$(mktemp "$tmp/report_check.XXXXXX")
+  python3 "$src/tests/support/report_check.py" "$@" > "$log" 2>&1
+  local rc=$?
+  cat "$log"
+  if [ $rc -ne 0 ]; then echo "FAIL: report_check $1: $(grep -c '^FAIL' "$log") check(s) failed (exit code $rc)"; fail=1; fi
+  return $rc
+}
