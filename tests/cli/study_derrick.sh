@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # coral-report on the derrick study at 6 s storms (templates/studies/derrick_test.yaml: the storm
 # variants of derrick.yaml, no decay variant), the derrick section included:
-#  - the bundle exists; every figure of summary.json (generic and derrick section) has a non-empty
-#    PNG and SVG and is embedded in report.html (self-contained);
-#  - every number of every generic table and of every derrick-section table in report.html and in
-#    tables/*.csv equals the one in summary.json;
+#  - the bundle exists; tests/support/report_check.py: every figure of summary.json (generic and derrick
+#    section) has a non-empty PNG and SVG, a title and axis labels with units and is embedded in report.html
+#    (self-contained); every number of every generic table and of every derrick-section table in
+#    report.html and in tables/*.csv equals the one in summary.json, flagged cells are < 1;
 #  - the section has its tables (accelerations per storm with both API-4F period choices, bands,
 #    breakdown per body, safety factors per body and storm with Yang's rows) and its figures
 #    (breakdown fx..my, accelerations, safety factors); flagged cells are exactly those < 1;
 #  - section numbers equal derrick.json of the variant they come from (spot checks);
-#  - with chromium installed: headless render, every image loaded (else SKIP).
+#  - with chromium installed (report_check.py): headless render, every image loaded (else SKIP).
 source "$(dirname "$0")/../support/cli_lib.sh"
 for t in coral-report coral-sim; do [ -x "$bin/$t" ] || { echo "FAIL: $bin/$t is not built"; exit 1; }; done
 
@@ -29,80 +29,31 @@ for f in report.html report.md summary.json tables/accelerations.csv tables/foot
   check "bundle file $f" test -s "$tmp/r/$f"
 done
 
-python3 - "$tmp/r" <<'PY'
-import csv, html.parser, json, math, os, sys
+# generic and derrick-section tables: html = csv = summary.json (texts too; flagged cells < 1), every figure
+# embedded, titled, axes labelled with units; headless chromium (every image loaded): tests/support/report_check.py
+report_check "$tmp/r" --study "$tmp/study.yaml" --chromium --window 1200x3000
+
+python3 - "$tmp/r" "$src/tests/support" <<'PY'
+import json, os, sys
 d = sys.argv[1]
+sys.path.insert(0, sys.argv[2])
+from report_check import parse_report
 s = json.load(open(os.path.join(d, "summary.json")))
-page = open(os.path.join(d, "report.html"), encoding="utf-8").read()
+p = parse_report(open(os.path.join(d, "report.html"), encoding="utf-8").read())
 bad = []
-class P(html.parser.HTMLParser):
-    def __init__(self):
-        super().__init__(); self.tables = {}; self.cur = None; self.row = None; self.cell = None; self.imgs = []; self.ext = []
-        self.flag = False
-    def handle_starttag(self, tag, a):
-        a = dict(a)
-        if tag == "table" and "data-table" in a: self.cur = a["data-table"]; self.tables[self.cur] = []
-        elif tag == "tr" and self.cur is not None: self.row = []
-        elif tag == "td" and self.row is not None: self.cell = ""; self.flag = a.get("data-below-one") == "1"
-        elif tag == "img":
-            self.imgs.append(a.get("data-figure"))
-            if not a.get("src", "").startswith("data:image/png;base64,"): self.ext.append(a.get("src"))
-    def handle_endtag(self, tag):
-        if tag == "td" and self.cell is not None: self.row.append((self.cell.strip(), self.flag)); self.cell = None
-        elif tag == "tr" and self.row is not None:
-            if self.row: self.tables[self.cur].append(self.row)
-            self.row = None
-        elif tag == "table": self.cur = None
-    def handle_data(self, data):
-        if self.cell is not None: self.cell += data
-p = P(); p.feed(page)
-if p.ext: bad.append("report.html not self-contained: %s" % p.ext)
-figs = [f["name"] for f in s["figures"]]
-if sorted(figs) != sorted(x for x in p.imgs if x): bad.append("figures %s vs images %s" % (figs, p.imgs))
-for f in s["figures"]:
-    for k in ("png", "svg"):
-        if not os.path.getsize(os.path.join(d, f[k])): bad.append("empty " + f[k])
-n = 0
-# generic tables (rows = variants)
-for t in s["tables"]:
-    rows = p.tables.get(t["name"])
-    if rows is None or len(rows) != len(t["rows"]): bad.append("table %s: html rows %s" % (t["name"], rows)); continue
-    crow = list(csv.reader(open(os.path.join(d, t["csv"]), newline="")))[1:]
-    off = 2 if t["reference"] else 1
-    for hr, cr, jr in zip(rows, crow, t["rows"]):
-        for k, v in enumerate(jr["values"]):
-            h, c = hr[off + k][0], cr[off + k]
-            if v is None: bad.append("%s/%s col %d: no value (html %r)" % (t["name"], jr["variant"], k, h)); continue
-            n += 1
-            if float(h) != v or float(c) != v: bad.append("%s/%s col %d: html %s csv %s json %r" % (t["name"], jr["variant"], k, h, c, v))
-print("generic tables: %d numbers compared" % n)
-# derrick section tables (rows of cells: number or text)
 sec = s.get("sections", {}).get("derrick")
 if not sec: bad.append("summary.json has no sections.derrick"); sec = {"tables": [], "figures": [], "problems": []}
-m = 0; flagged = 0
+m = sum(1 for t in sec["tables"] for r in t["rows"] for v in r if not isinstance(v, str))
+# safety-factor columns: a cell is flagged (data-below-one) exactly when its SF is < 1
 for t in sec["tables"]:
-    rows = p.tables.get(t["name"])
-    crow = list(csv.reader(open(os.path.join(d, t["csv"]), newline="")))
-    if crow[0] != t["header"]: bad.append("%s: csv header %s vs %s" % (t["name"], crow[0], t["header"]))
-    if rows is None or len(rows) != len(t["rows"]) or len(crow) - 1 != len(t["rows"]):
-        bad.append("section table %s: html %s csv %d json %d rows" % (t["name"], None if rows is None else len(rows), len(crow) - 1, len(t["rows"]))); continue
-    for hr, cr, jr in zip(rows, crow[1:], t["rows"]):
-        if len(hr) != len(jr) or len(cr) != len(jr): bad.append("%s: row lengths %d/%d/%d" % (t["name"], len(hr), len(cr), len(jr))); continue
-        for (h, fl), c, v in zip(hr, cr, jr):
-            if isinstance(v, str):
-                if h != v or c != v: bad.append("%s: text html %r csv %r json %r" % (t["name"], h, c, v))
-                continue
-            m += 1
-            if float(h) != v or float(c) != v: bad.append("%s: html %s csv %s json %r" % (t["name"], h, c, v))
-            if fl: flagged += 1
-            if fl and not v < 1: bad.append("%s: flagged %s >= 1" % (t["name"], h))
-    if t["name"].startswith("derrick_sf_"):
-        hd = t["header"]
-        for jr, hr in zip(t["rows"], rows):
-            for k, v in enumerate(jr):
-                if "SF" in hd[k] and not isinstance(v, str) and (v < 1) != hr[k][1]:
-                    bad.append("%s: SF %s flag %s" % (t["name"], v, hr[k][1]))
-print("derrick section: %d tables, %d numbers compared, %d flagged cells" % (len(sec["tables"]), m, flagged))
+    if not t["name"].startswith("derrick_sf_") or t["name"] not in p.tables: continue
+    hd = t["header"]
+    for jr, hr in zip(t["rows"], p.tables[t["name"]]):
+        for k, v in enumerate(jr):
+            if "SF" in hd[k] and not isinstance(v, str) and (v < 1) != hr[k][1]:
+                bad.append("%s: SF %s flag %s" % (t["name"], v, hr[k][1]))
+flagged = sum(1 for t in sec["tables"] if t["name"] in p.tables for r in p.tables[t["name"]] for c in r if c[1])
+print("derrick section: %d tables, %d numbers, %d flagged cells" % (len(sec["tables"]), m, flagged))
 names = [t["name"] for t in sec["tables"]]
 want = ["derrick_acc_10yr", "derrick_acc_100yr", "derrick_acc_1000yr", "derrick_bands", "derrick_breakdown_derrick",
         "derrick_breakdown_substructure"] + ["derrick_sf_%s_%s" % (b, x) for b in ("derrick", "substructure") for x in ("10yr", "100yr", "1000yr")]
@@ -136,17 +87,7 @@ if r[5] != g(bm["total"] / 1e3, 4) or r[6] != g(bm["sum_of_maxima"] / 1e3, 4): b
 for b in bad: print("FAIL: " + b)
 sys.exit(1 if bad else 0)
 PY
-check "report, CSV and summary.json agree; section content" test $? -eq 0
+check "derrick section content and spot checks" test $? -eq 0
 
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then
-  echo "SKIP: chromium not installed: headless render check not run"
-else
-  nimg=$(python3 -c "import json; print(len(json.load(open('$tmp/r/summary.json'))['figures']))")
-  timeout 30 "$browser" --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run \
-    --virtual-time-budget=5000 --user-data-dir="$tmp/chrome" --dump-dom "file://$tmp/r/report.html" > "$tmp/dom.html" 2> /dev/null
-  check "chromium: $nimg images, none broken ($(grep -o 'data-images="[0-9]*"\|data-broken-images="[0-9]*"' "$tmp/dom.html" | tr '\n' ' '))" \
-    grep -q "data-images=\"$nimg\" data-broken-images=\"0\"" "$tmp/dom.html"
-fi
 [ $fail -eq 0 ] && echo "study_derrick: all checks passed"
 exit $fail

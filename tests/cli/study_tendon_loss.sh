@@ -3,15 +3,15 @@
 # hurricane, 30 s storms, intact / tendon2 broken (transient and not) / tendon8 unlatched with the
 # down-stroke model, decay intact and one tendon missing, two-step offset curves, a calm-water
 # unlatch recoil on 24 elements at 4 ms):
-#  - the bundle exists and is complete; every figure the study names is in figures/ (PNG + SVG) and
-#    in summary.json, and report.html embeds each of them;
-#  - every number of every HTML table and tables/*.csv equals summary.json;
+#  - the bundle exists and is complete; tests/support/report_check.py: every figure the study names is
+#    in figures/ (PNG + SVG) and in summary.json, titled and with axis labels with units, and report.html
+#    embeds each of them; every number of every HTML table and tables/*.csv equals summary.json;
 #  - physics the study exists for: the tuned intact heave / pitch periods are 4.01 / 4.32 s (table
 #    5.6) within 3 %, one tendon missing lengthens the pitch period; offset and set-down grow with the
 #    load (set-down near the rigid-tendon geometry); after the break of tendon2 its top tension is zero
 #    and the neighbour tendon1 carries more than in the intact storm; the unlatch of tendon8 is logged,
 #    the recoil puts its top in compression and its top tension at the end is far below the pretension;
-#  - with chromium installed: headless render, every <img> loaded, screenshot written.
+#  - with chromium installed (report_check.py): headless render, every <img> loaded, screenshot written.
 # CPU and wall time of the study are printed (the study runs with -j 2).
 source "$(dirname "$0")/../support/cli_lib.sh"
 tool="$bin/coral-report"
@@ -34,67 +34,9 @@ for f in report.html report.md summary.json tables/decay.csv tables/neighbour_te
   check "bundle file $f" test -s "$tmp/r/$f"
 done
 
-python3 - "$tmp/r" "$tmp/study.yaml" > "$tmp/verify.log" 2>&1 <<'PY'
-import csv, html.parser, json, os, re, sys
-d, study = sys.argv[1], sys.argv[2]
-s = json.load(open(os.path.join(d, "summary.json")))
-page = open(os.path.join(d, "report.html"), encoding="utf-8").read()
-bad = []
-# every figure named in the study file
-named = []
-in_fig = False
-for ln in open(study):
-    if ln.startswith("figures:"): in_fig = True; continue
-    if in_fig and re.match(r"^\S", ln): in_fig = False
-    m = re.match(r"^  - \{name: ([\w.-]+),", ln)
-    if in_fig and m: named.append(m.group(1))
-got = [f["name"] for f in s["figures"]]
-if sorted(named) != sorted(got): bad.append("study figures %s vs summary.json %s" % (named, got))
-for n in named:
-    for ext in ("png", "svg"):
-        p = os.path.join(d, "figures", n + "." + ext)
-        if not os.path.exists(p) or os.path.getsize(p) == 0: bad.append("missing figure " + p)
-class P(html.parser.HTMLParser):
-    def __init__(self):
-        super().__init__(); self.tables = {}; self.cur = None; self.row = None; self.cell = None; self.imgs = []
-    def handle_starttag(self, tag, a):
-        a = dict(a)
-        if tag == "table" and "data-table" in a: self.cur = a["data-table"]; self.tables[self.cur] = []
-        elif tag == "tr" and self.cur is not None: self.row = []
-        elif tag == "td" and self.row is not None: self.cell = ""
-        elif tag == "img" and a.get("src", "").startswith("data:image/png;base64,"): self.imgs.append(a.get("data-figure"))
-    def handle_endtag(self, tag):
-        if tag == "td" and self.cell is not None: self.row.append(self.cell.strip()); self.cell = None
-        elif tag == "tr" and self.row is not None:
-            if self.row: self.tables[self.cur].append(self.row)
-            self.row = None
-        elif tag == "table": self.cur = None
-    def handle_data(self, data):
-        if self.cell is not None: self.cell += data
-p = P(); p.feed(page)
-if sorted(x for x in p.imgs if x) != sorted(named): bad.append("embedded images %s vs %s" % (p.imgs, named))
-n = 0
-for t in s["tables"]:
-    rows = p.tables.get(t["name"])
-    if rows is None or len(rows) != len(t["rows"]): bad.append("table %s: html rows %s" % (t["name"], rows)); continue
-    with open(os.path.join(d, t["csv"]), newline="") as fh: crow = list(csv.reader(fh))[1:]
-    off = 2 if t["reference"] else 1
-    for hr, cr, jr in zip(rows, crow, t["rows"]):
-        if hr[0] != jr["variant"] or cr[0] != jr["variant"]: bad.append("row %s/%s/%s" % (hr[0], cr[0], jr["variant"]))
-        for k, v in enumerate(jr["values"]):
-            h, c = hr[off + k], cr[off + k]
-            if v is None:
-                if c != "" or h not in ("—", "n/a"): bad.append("%s/%s col %d: html %r csv %r json null" % (t["name"], jr["variant"], k, h, c))
-                continue
-            n += 1
-            if float(h) != v or float(c) != v: bad.append("%s/%s col %d: html %s csv %s json %r" % (t["name"], jr["variant"], k, h, c, v))
-# the variant quantities of summary.json are the table numbers
-print("compared %d table numbers, %d figures" % (n, len(named)))
-for b in bad: print("FAIL: " + b)
-sys.exit(1 if bad or n < 20 else 0)
-PY
-rc=$?
-check "figures named = drawn, html/csv/summary numbers agree: $(cat "$tmp/verify.log")" test $rc -eq 0
+# figures named = drawn (PNG + SVG, titles, axis labels with units), html/csv/summary.json numbers (at least 20),
+# headless chromium render and screenshot: tests/support/report_check.py
+report_check "$tmp/r" --study "$tmp/study.yaml" --allow-missing-values --min-numbers 20 --chromium --window 1200x3000
 
 python3 - "$tmp/r" > "$tmp/physics.log" 2>&1 <<'PY'
 import csv, json, os, sys
@@ -131,21 +73,5 @@ PY
 rc=$?
 check "physics checks: $(tr '\n' ';' < "$tmp/physics.log")" test $rc -eq 0
 
-browser=$(command -v chromium || command -v chromium-browser || true)
-if [ -z "$browser" ]; then
-  echo "SKIP: chromium not installed: headless render check not run (apt-get install chromium)"
-else
-  nfig=$(python3 -c "import json; print(len(json.load(open('$tmp/r/summary.json'))['figures']))")
-  flags=(--headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run --hide-scrollbars
-         --virtual-time-budget=5000 --user-data-dir="$tmp/chrome")
-  timeout 30 "$browser" "${flags[@]}" --dump-dom "file://$tmp/r/report.html" > "$tmp/dom.html" 2> "$tmp/chrome.log"
-  check "chromium dump-dom ran" test -s "$tmp/dom.html"
-  check "chromium: $nfig images, none broken ($(grep -o 'data-images="[0-9]*"\|data-broken-images="[0-9]*"' "$tmp/dom.html" | tr '\n' ' '))" \
-    grep -q "data-images=\"$nfig\" data-broken-images=\"0\"" "$tmp/dom.html"
-  timeout 30 "$browser" "${flags[@]}" --window-size=1200,3000 --screenshot="$tmp/shot.png" "file://$tmp/r/report.html" \
-    >> "$tmp/chrome.log" 2>&1
-  check "chromium screenshot written" test -s "$tmp/shot.png"
-  [ -n "${CORAL_KEEP_SCREENSHOT:-}" ] && cp "$tmp/shot.png" "$CORAL_KEEP_SCREENSHOT"
-fi
 [ $fail -eq 0 ] && echo "study_tendon_loss: all checks passed"
 exit $fail
