@@ -164,6 +164,14 @@ def check_figure_labels(c, name, svg_path, title, spec):
              "; ".join(bad))
 
 
+def same_number(v, *cells):
+    """True when every cell text reads as exactly the number v."""
+    try:
+        return all(float(x) == v for x in cells)
+    except ValueError:
+        return False
+
+
 def check_tables(c, d, s, p, allow_missing):
     n = 0
     for t in s["tables"]:
@@ -188,11 +196,7 @@ def check_tables(c, d, s, p, allow_missing):
                         bad.append("%s col %d: no value (html %r csv %r)" % (jr["variant"], k, h, cc))
                     continue
                 n += 1
-                try:
-                    same = float(h) == v and float(cc) == v
-                except ValueError:
-                    same = False
-                if not same:
+                if not same_number(v, h, cc):
                     bad.append("%s col %d: html %s csv %s json %r" % (jr["variant"], k, h, cc, v))
         c.expect(not bad, "table %s: html = csv = summary.json" % t["name"], "; ".join(bad[:8]))
     return n
@@ -223,11 +227,7 @@ def check_sections(c, d, s, p):
                             bad.append("text html %r csv %r json %r" % (h, cc, v))
                         continue
                     m += 1
-                    try:
-                        same = float(h) == v and float(cc) == v
-                    except ValueError:
-                        same = False
-                    if not same:
+                    if not same_number(v, h, cc):
                         bad.append("html %s csv %s json %r" % (h, cc, v))
                     if fl and not v < 1:
                         bad.append("flagged %s >= 1" % h)
