@@ -118,6 +118,8 @@ void LineDynamics::set_end_target(End end, const Vec3& position) {
 
 void LineDynamics::set_wave_field(const WaveField* waves) {
   waves_ = waves;
+  wave_cache_ = waves ? waves->make_cache(uw_.size()) : nullptr;
+  wave_points_.assign(uw_.size(), Vec3::Zero());
   std::fill(uw_.begin(), uw_.end(), Vec3::Zero());
   std::fill(duw_.begin(), duw_.end(), Vec3::Zero());
 }
@@ -131,10 +133,11 @@ void LineDynamics::update_waves() {
       const ElementShape& sh = el_[e].sh[g];
       Vec3 r = Vec3::Zero();
       for (int k = 0; k < 4; ++k) r += sh.c0[k] * Eigen::Map<const Vec3>(ye + kGroupOffset[k]);
-      const size_t i = e * kGaussPoints + static_cast<size_t>(g);
-      waves_->kinematics(r, t1, uw_[i], duw_[i]);
+      wave_points_[e * kGaussPoints + static_cast<size_t>(g)] = r;
     }
   }
+  // One batch per step (the cache keeps the position factors of each Gauss point, line_waves.hpp).
+  waves_->kinematics_batch(wave_points_, t1, uw_, duw_, wave_cache_.get());
 }
 
 void LineDynamics::predict() {
@@ -308,11 +311,16 @@ void LineDynamics::trial() {
   double nrm = 0.0, prev = 0.0;
   for (int it = 0;; ++it) {
     update_kinematics();
-    assemble(refactor);
+    // Residual first (options.residual_first): most iterates of a trial already converge (the
+    // tangent of the converged iterate is never factorised), so the tangent is assembled only
+    // when an update follows — then with the residual again, exactly as without the option.
+    const bool probe = refactor && opt_.residual_first && it >= opt_.min_iterations;
+    assemble(refactor && !probe);
     nrm = sys_.scaled_norm(R_);
     if (!std::isfinite(nrm)) break;
     if (nrm < opt_.tolerance && it >= opt_.min_iterations) break;
     if (it >= opt_.max_iterations) break;
+    if (probe) assemble(true);
     if (!refactor && it > 0 && nrm > opt_.reuse_rate * prev) {
       // The kept tangent no longer contracts fast enough: a fresh one at this iterate.
       assemble(true);

@@ -103,6 +103,11 @@ struct DynamicOptions {
   /// Predictor of the multipliers λ (no Newmark kinematics of their own): linear extrapolation
   /// 2 λ_n − λ_{n−1} (true) or λ_n (false).
   bool lambda_extrapolation = true;
+  /// Full Newton (reuse_tangent false): check every iterate with the residual alone (the cheaper
+  /// kernel dynamic_element_residual) and assemble the tangent only when an update follows. The
+  /// iterates are those of plain Newton; the converged residual and end forces differ by round-off
+  /// (doc/drafts/sim-speed.md). false: residual and tangent together at every iterate.
+  bool residual_first = true;
 };
 
 class LineDynamics {
@@ -232,6 +237,8 @@ class LineDynamics {
   std::vector<DynamicElementData> el_;
   const WaveField* waves_ = nullptr;
   std::vector<Vec3> uw_, duw_;   ///< wave velocity / acceleration at the Gauss points
+  std::vector<Vec3> wave_points_;            ///< Gauss-point positions of the batch (scratch)
+  std::shared_ptr<WaveCache> wave_cache_;    ///< batch cache of waves_ (not part of the state)
   double t_ = 0.0;
   int n_ = 0;
   VecX y_, vt_, at_, yn_, vn_, an_, yp_, yref_, R_, dy_;  ///< yp_: committed unknowns of t_{n−1}

@@ -24,8 +24,12 @@ class RampedWaveField final : public lines::WaveField {
  public:
   RampedWaveField(std::shared_ptr<const lines::WaveField> inner, double ramp) : inner_(std::move(inner)), ramp_(ramp) {}
   void kinematics(const Vec3& p, double t, Vec3& u, Vec3& dudt) const override;
+  std::shared_ptr<lines::WaveCache> make_cache(size_t points) const override { return inner_->make_cache(points); }
+  void kinematics_batch(std::span<const Vec3> p, double t, std::span<Vec3> u, std::span<Vec3> dudt,
+                        lines::WaveCache* cache) const override;
 
  private:
+  double factor(double t) const;  ///< r(t)
   std::shared_ptr<const lines::WaveField> inner_;
   double ramp_ = 0.0;
 };
