@@ -227,9 +227,12 @@ SimLoads build_sim_loads(const io::Case& c, const io::TimeAnalysisSpec& time, st
         hydro::RadiationFitOptions fo;
         fo.max_order = opt.state_space_max_order;
         fo.tolerance = opt.state_space_tolerance;
+        // one fit per WAMIT group (its bodies share the coupled matrices), so one band for all of them: the
+        // lowest state_space_omega_max a body of the group sets keeps every body's data limit (0 = none set: auto)
         for (int cb : grp.bodies)
-          if (c.bodies[static_cast<size_t>(cb)].wamit && c.bodies[static_cast<size_t>(cb)].wamit->state_space_omega_max > 0)
-            fo.band.omega_max = c.bodies[static_cast<size_t>(cb)].wamit->state_space_omega_max;
+          if (const auto& w = c.bodies[static_cast<size_t>(cb)].wamit; w && w->state_space_omega_max > 0)
+            if (fo.band.omega_max <= 0 || w->state_space_omega_max < fo.band.omega_max)
+              fo.band.omega_max = w->state_space_omega_max;
         const hydro::RadiationFit rf = hydro::fit_radiation_state_space(rr.omega, a, b, ainf_fit, rr, fo);
         for (const auto& wn : rf.warnings) log::warning(name + ": " + wn);
         const hydro::StateSpaceModel& ss = rf.model;
