@@ -17,7 +17,9 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
 
+#include "coral/core/log.hpp"
 #include "coral/core/rotation.hpp"
 #include "coral/io/case_model.hpp"
 #include "coral/sim/simulator.hpp"
@@ -28,55 +30,9 @@ using namespace coral;
 
 namespace {
 
-const std::string kHemisphere = R"(coral: 1
-name: hemisphere-decay
-environment:
-  water_depth: 50
-  water_density: 1000
-  gravity: 9.81
-bodies:
-  - name: hemi
-    position: [0, 0, -2]
-    mass: 261363
-    centre_of_gravity: [0, 0, 0]
-    radii_of_gyration: [3.2, 3.2, 3.2]
-    hydrodynamics:
-      wamit: {path: )" + std::string(CORAL_SHARED_DATA) + R"(/wamit/hemisphere/sphere, ulen: 1, hst_includes_weight: false}
-    linear_stiffness:
-      - [1.1e5, 0, 0, 0, 0, 0]
-      - [0, 1.1e5, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 0]
-analysis:
-  time: {duration: 60, dt: 0.05, ramp: 0, seed: 1}
-)";
-
-const std::string kBarge = R"(coral: 1
-name: barge-decay
-environment:
-  water_depth: 150
-  water_density: 1025
-  gravity: 9.80665
-bodies:
-  - name: barge
-    position: [0, 0, 0]
-    mass: 6.56e6
-    centre_of_gravity: [0, 0, -1.0]
-    radii_of_gyration: [17, 17, 23]
-    hydrodynamics:
-      wamit: {path: )" + std::string(CORAL_SHARED_DATA) + R"(/wamit/barge/barge, ulen: 1, hst_includes_weight: false}
-    linear_stiffness:
-      - [2.0e5, 0, 0, 0, 0, 0]
-      - [0, 2.0e5, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 0]
-      - [0, 0, 0, 0, 0, 2.0e8]
-analysis:
-  time: {duration: 120, dt: 0.05, ramp: 0, seed: 1}
-)";
+// the bodies of tests/support/rao_comparison.hpp in calm water without damping
+const std::string kHemisphere = test::wamit_body_case(test::hemisphere_body());
+const std::string kBarge = test::wamit_body_case(test::barge_body());
 
 /// Free decay of body 0 in `dof` from `offset` [m | rad]; returns the DOF's record (every step).
 std::vector<double> decay(const std::string& text, const std::string& name, app::SimLoadOptions::Radiation radiation, int dof,
@@ -84,13 +40,9 @@ std::vector<double> decay(const std::string& text, const std::string& name, app:
   const io::Case c = io::read_case(test::write_case(name, text));
   app::SimLoadOptions opt;
   opt.radiation = radiation;
-  app::SimLoads loads = app::build_sim_loads(c, c.time, {}, opt);
-  notes = loads.notes;
-  sim::SimulatorOptions so;
-  so.dt = c.time.dt;
-  so.gravity = c.environment.gravity;
-  sim::Simulator s(test::rigid_bodies(c), so);
-  for (auto& l : loads.loads) s.add_load(std::move(l));
+  test::SimWithLoads run = test::simulator_with_loads(c, opt);
+  notes = run.loads.notes;
+  sim::Simulator& s = *run.simulator;
   sim::BodyState st;
   st.position = c.bodies[0].position;
   if (dof < 3) st.position[dof] += offset;
@@ -160,6 +112,19 @@ void compare_decays(const std::string& text, const std::string& body, const std:
   }
 }
 
+/// The note of app::build_sim_loads on the state-space radiation model of case `text` (fit band, order);
+/// `max_order` caps the fit order per pair (the option's default 10 when 0).
+std::string state_space_note(const std::string& name, const std::string& text, size_t max_order = 0) {
+  const io::Case c = io::read_case(test::write_case(name, text));
+  app::SimLoadOptions opt;
+  opt.radiation = app::SimLoadOptions::Radiation::kStateSpace;
+  if (max_order > 0) opt.state_space_max_order = max_order;
+  const app::SimLoads loads = app::build_sim_loads(c, c.time, {}, opt);
+  for (const auto& n : loads.notes)
+    if (n.find("state-space model") != std::string::npos) return n;
+  return std::string();
+}
+
 }  // namespace
 
 TEST(SimLoadsRadiation, ConvolutionMatchesStateSpaceInFreeDecay) {
@@ -178,23 +143,45 @@ TEST(SimLoadsRadiation, ConvolutionMatchesStateSpaceInFreeDecayBarge) {
 // a value out of [0.001, 1000] rad/s is an InputError naming the key.
 TEST(SimLoadsRadiation, FitBandCaseKey) {
   auto with_key = [](const std::string& value) {
-    std::string t = kHemisphere;
-    const std::string anchor = "hst_includes_weight: false}";
-    t.replace(t.find(anchor), anchor.size(), "hst_includes_weight: false, state_space_omega_max: " + value + "}");
-    return t;
+    test::WamitBodyCase k = test::hemisphere_body();
+    k.wamit_keys = ", state_space_omega_max: " + value;
+    return test::wamit_body_case(k);
   };
-  auto band_note = [&](const std::string& value) {
-    const io::Case c = io::read_case(test::write_case("hemisphere_band", with_key(value)));
-    app::SimLoadOptions opt;
-    opt.radiation = app::SimLoadOptions::Radiation::kStateSpace;
-    const app::SimLoads loads = app::build_sim_loads(c, c.time, {}, opt);
-    for (const auto& n : loads.notes)
-      if (n.find("state-space model") != std::string::npos) return n;
-    return std::string();
-  };
+  auto band_note = [&](const std::string& value) { return state_space_note("hemisphere_band", with_key(value)); };
   const std::string user = band_note("4.0"), automatic = band_note("auto");
   std::printf("key 4.0: %s\nkey auto: %s\n", user.c_str(), automatic.c_str());
   EXPECT_NE(user.find("fitted up to 4 rad/s (user"), std::string::npos) << user;
   EXPECT_NE(automatic.find("fitted up to 5.754 rad/s (negative damping"), std::string::npos) << automatic;
   EXPECT_THROW(io::read_case(test::write_case("hemisphere_band_bad", with_key("-2"))), InputError);
+}
+
+// The bodies of one WAMIT run share one state-space fit (coupled matrices), so one band: the lowest
+// state_space_omega_max any of them sets, whichever body sets it (RM3 float and spar, one group; the
+// lower value on the first body, which the last body's value used to override, and one body alone).
+// Only the band is checked: order 2 per pair keeps the 12-DOF fit cheap (its fit-quality warnings are
+// silenced).
+TEST(SimLoadsRadiation, FitBandOfAGroupIsTheLowestBodyValue) {
+  auto band_note = [](const std::string& float_key, const std::string& spar_key) {
+    auto body = [](const std::string& name, int index, const char* mass, const char* cog, const std::string& key) {
+      return "  - name: " + name + "\n    mass: " + mass + "\n    centre_of_gravity: " + cog +
+             "\n    radii_of_gyration: [5, 5, 5]\n    hydrodynamics:\n      wamit: {path: " + std::string(CORAL_SHARED_DATA) +
+             "/wamit/rm3/rm3, ulen: 1, body_index: " + std::to_string(index) + ", hst_includes_weight: false" +
+             (key.empty() ? "" : ", state_space_omega_max: " + key) + "}\n";
+    };
+    const std::string text = "coral: 1\nname: rm3-band\nenvironment: {water_depth: 1000, water_density: 1000, gravity: 9.81}\n"
+                             "bodies:\n" + body("float", 1, "727010", "[0, 0, -0.72]", float_key) +
+                             body("spar", 2, "878300", "[0, 0, -21.29]", spar_key) +
+                             "analysis:\n  time: {duration: 10, dt: 0.05, ramp: 0, seed: 1}\n";
+    return state_space_note("rm3_band", text, 2);
+  };
+  const coral::log::Level level = coral::log::level();
+  coral::log::set_level(coral::log::Level::kError);
+  for (const auto& [f, sp, want] :
+       {std::tuple<std::string, std::string, std::string>{"2.0", "3.0", "2"}, {"", "2.5", "2.5"}}) {
+    const std::string note = band_note(f, sp);
+    std::printf("float %s, spar %s: %s\n", f.empty() ? "-" : f.c_str(), sp.empty() ? "-" : sp.c_str(), note.c_str());
+    EXPECT_NE(note.find("fitted up to " + want + " rad/s (user"), std::string::npos)
+        << "float key " << f << ", spar key " << sp << ": expected the band to end at " << want << " rad/s; note: " << note;
+  }
+  coral::log::set_level(level);
 }
