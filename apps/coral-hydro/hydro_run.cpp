@@ -40,7 +40,8 @@ std::string readme(const io::Case& c, const hydro::GeneratedHull& g, const std::
     << " m, rho " << fmt(c.environment.water_density) << " kg/m^3, g " << fmt(c.environment.gravity) << " m/s^2, ULEN 1 m.\n"
     << "Regenerate with:\n\n    " << cmd << "\n\n"
     << "Files: `" << prefix << ".1` (A, B with the PER = -1 and PER = 0 rows), `" << prefix << ".3` (excitation), `"
-    << prefix << ".hst` (hydrostatics, no weight term), `" << prefix << ".9` (mean drift), all WAMIT non-dimensional.\n"
+    << prefix << ".hst` (hydrostatics, no weight term), `" << prefix << ".9` (mean drift), `" << prefix
+    << ".mmx` (displaced volume and centre of buoyancy per body, no mass matrix), all WAMIT non-dimensional.\n"
     << "Frequencies " << fmt(g.internal_omega.front()) << " .. " << fmt(g.internal_omega.back()) << " rad/s ("
     << g.internal_omega.size() << " values); headings " << g.db.headings_deg().size() << " over the full circle.\n\n"
     << "## Method\n\n"
@@ -112,7 +113,7 @@ void run_hydro(const CommonOptions& common, const HydroRunOptions& opt) {
   wr.digits = opt.digits;
   wr.header = "coral-hydro " + prefix + " (generated, see README.md)";
   g.db.write_wamit((stage / prefix).string(), wo, wr);
-  for (const char* ext : {".1", ".3", ".hst", ".9"}) {
+  for (const char* ext : {".1", ".3", ".hst", ".9", ".mmx"}) {
     const auto src = stage / (prefix + ext);
     if (!std::filesystem::exists(src)) throw Error("coral-hydro: writer produced no " + src.string());
     std::filesystem::rename(src, out.reserve(prefix + ext));
@@ -137,6 +138,10 @@ void run_hydro(const CommonOptions& common, const HydroRunOptions& opt) {
     o["name"] = bodies[b].name;
     const Mat6 cb = hydro::body_block(g.db.hydrostatics(), b, b);
     o["c33_N_per_m"] = cb(2, 2);
+    if (const auto& mmx = g.db.mmx(); mmx && b < mmx->bodies.size() && mmx->bodies[b].volumes) {
+      o["volume_m3"] = mmx->bodies[b].volumes->z();
+      if (const auto& cob = mmx->bodies[b].cob) o["centre_of_buoyancy_m"] = io::Json::numbers({cob->x(), cob->y(), cob->z()});
+    }
     o["c44_no_weight_N_m"] = cb(3, 3);
     o["c55_no_weight_N_m"] = cb(4, 4);
     const Mat6 ab = hydro::body_block(g.db.a_infinite(), b, b);
@@ -160,7 +165,7 @@ void run_hydro(const CommonOptions& common, const HydroRunOptions& opt) {
   out.open("summary.json") << j.dump(2) << "\n";
   out.commit();
   if (common.progress)
-    log::info("coral-hydro: wrote " + (common.output_dir / prefix).string() + ".{1,3,hst,9} in " +
+    log::info("coral-hydro: wrote " + (common.output_dir / prefix).string() + ".{1,3,hst,9,mmx} in " +
               fmt(std::chrono::duration<double>(t1 - t0).count(), 3) + " s");
 }
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       "  PREFIX.3     excitation per unit amplitude, every heading of the output grid\n"
       "  PREFIX.hst   hydrostatic restoring without the weight term\n"
       "  PREFIX.9     mean drift (pressure-file layout; columns only, surge/sway/yaw; zero elsewhere)\n"
+      "  PREFIX.mmx   displaced volume and centre of buoyancy per body (no mass matrix): the buoyancy at rest\n"
       "  README.md    method, limits, the command that regenerates the folder\n"
       "  summary.json member roles, hydrostatics, grids, checks\n"
       "ULEN = 1 m. A case can then use the data with bodies[].hydrodynamics.wamit.path: DIR/PREFIX.";

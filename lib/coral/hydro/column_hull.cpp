@@ -504,10 +504,24 @@ GeneratedHull generate_hull(const std::vector<HullBody>& bodies, const HullOptio
   g.db.set_excitation(std::move(x));
   g.db.set_hydrostatics(c);
   g.db.set_mean_drift(std::move(d));
+  // displaced volume and centre of buoyancy per body, as a WAMIT .mmx carries them (VOLX = VOLY = VOLZ [m^3],
+  // centre relative to the body reference point [m]; ULEN 1): readers take the buoyancy at rest from there
+  io::WamitMmx mmx;
+  mmx.gravity = o.g;
+  mmx.length_scale = 1.0;
+  mmx.nbody = nb;
+  mmx.bodies.resize(nb);
+  for (size_t b = 0; b < nb; ++b) {
+    const MemberHydrostatics& h = prep[b].statics.hydrostatics();
+    mmx.bodies[b].volumes = Vec3::Constant(h.volume);
+    mmx.bodies[b].cob = h.centre_of_buoyancy;
+  }
+  g.db.set_mmx(std::move(mmx));
 
   g.notes.push_back("no hydrodynamic interaction between members or bodies (no shielding, trapping or coupling)");
   g.notes.push_back("heave, roll and pitch mean drift are zero: the MacCamy-Fuchs far-field result gives none");
-  g.notes.push_back("hydrostatics without the weight term (buoyancy and waterplane only)");
+  g.notes.push_back("hydrostatics without the weight term (buoyancy and waterplane only); displaced volume and centre of "
+                    "buoyancy in the .mmx");
   g.notes.push_back("internal grid for Haskind/Kramers-Kronig up to " + std::to_string(w_top) + " rad/s");
   return g;
 }

@@ -40,7 +40,7 @@
 /// K(t) = (2/pi) int B cos (retardation.hpp eq. 1-2, power-law tail beyond the internal grid),
 /// so A and B are a Kramers-Kronig pair; A(inf) = A(0) + int_0^T t K(t) dt.
 /// Hydrostatics: MorisonBody (buoyant members: volume, centre of buoyancy, waterplane), no
-/// weight term. Mean drift: MacCamy-Fuchs far field (eq. MF3) of each surface-piercing column,
+/// weight term; the volume and centre of buoyancy of each body also in the database's .mmx listing. Mean drift: MacCamy-Fuchs far field (eq. MF3) of each surface-piercing column,
 /// surge, sway and yaw; heave, roll and pitch drift are zero (the method gives none).
 /// Columns and members do not interact (no shielding, no wave trapping, no body-body
 /// coupling): each body's matrices are block diagonal in the 6N system.
