@@ -3,6 +3,7 @@
 # tensioner_demo.yaml, linear vs nonlinear hydro-pneumatic tensioner on the coupled seed spar: coral-static
 # heave curves, coral-decay free decays, coral-sim storms 10/100/1000-year; 20 s ramp, dt 0.25 s, 50 wave
 # components, decay records of one to three cycles), run with -j 2:
+#  - the test study is tensioner_demo.yaml but for the durations (variants, quantities, tables, figures);
 #  - exit code 0, complete report, the bundle files, every variant's outputs;
 #  - tests/support/report_check.py: every figure the study names is drawn (PNG + SVG, title, axis labels
 #    with units) and embedded in the self-contained report.html; every number of every HTML table and
@@ -24,6 +25,25 @@ done
 sed "s#^base_case: ../seed_spar_coupled.yaml#base_case: $src/templates/seed_spar_coupled.yaml#" \
   "$src/templates/studies/tensioner_test.yaml" > "$tmp/study.yaml"
 grep -q "^base_case: $src/templates/seed_spar_coupled.yaml" "$tmp/study.yaml" || { echo "FAIL: base_case not found"; exit 1; }
+
+# the test study is the demo study but for the durations: same variants (decay tests aside), quantities,
+# tables and figures (PyYAML; without it the comparison is skipped)
+python3 - "$src/templates/studies" > "$tmp/step.log" 2>&1 <<'PY'
+import os, sys
+try:
+    import yaml
+except ImportError:
+    print("SKIP: no PyYAML"); sys.exit(0)
+d = sys.argv[1]
+demo, test = (yaml.safe_load(open(os.path.join(d, f))) for f in ("tensioner_demo.yaml", "tensioner_test.yaml"))
+for s in (demo, test):
+    for v in s["variants"]: (v.get("set") or {}).pop("analysis.decay.tests", None)
+bad = [k for k in ("tool", "base_case", "variants", "quantities", "tables", "figures") if demo.get(k) != test.get(k)]
+print("differs from tensioner_demo.yaml in: %s" % bad if bad else "same variants, quantities, tables, figures as tensioner_demo.yaml")
+sys.exit(1 if bad else 0)
+PY
+rc=$?
+check "tensioner_test.yaml in step with tensioner_demo.yaml: $(cat "$tmp/step.log")" test $rc -eq 0
 
 TIMEFORMAT="%U %S"
 { time { "$bin/coral-report" "$tmp/study.yaml" -o "$tmp/r" -j 2 > "$tmp/run.log" 2>&1; echo $? > "$tmp/rc.txt"; }; } 2> "$tmp/time.txt"
