@@ -168,10 +168,12 @@ void run_irf(const CommonOptions& common, const IrfRunOptions& opt) {
                      " of its maximum within " + format_number(g.result.horizon, 4) + " s (raise --duration)");
     if (opt.ss_order != 0) {
       progress("state-space fits ...");
+      // the bodies of a group share one coupled fit: the lowest band any of them sets (as coral-sim)
       double case_omega_max = 0.0;
       for (const auto& gb : grp.bodies) {
         const auto& w = c.bodies[static_cast<size_t>(gb)].wamit;
-        if (w && w->state_space_omega_max > 0) case_omega_max = w->state_space_omega_max;
+        if (w && w->state_space_omega_max > 0 && (case_omega_max <= 0 || w->state_space_omega_max < case_omega_max))
+          case_omega_max = w->state_space_omega_max;
       }
       fit_state_space(g, opt, case_omega_max);
     }
