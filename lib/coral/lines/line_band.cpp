@@ -41,6 +41,40 @@ void solve_fixed(const double* a, size_t w, int n, const double* inv, double* b)
   }
 }
 
+/// solve_fixed for nrhs columns b + r ld, row by row (the same operations per column).
+template <int K>
+void solve_fixed_many(const double* a, size_t w, int n, const double* inv, double* b, int nrhs, size_t ld) {
+  using Seg = Eigen::Map<const Eigen::Matrix<double, K - 1, 1>>;
+  for (int i = 0; i < n; ++i) {
+    const double* row = a + static_cast<size_t>(i) * w;
+    for (int r = 0; r < nrhs; ++r) {
+      double* x = b + static_cast<size_t>(r) * ld;
+      double s = x[i];
+      if (i >= K) {
+        s -= Seg(row).dot(Seg(x + i - K));
+        s -= row[K - 1] * x[i - 1];
+      } else {
+        for (int j = 0; j < i; ++j) s -= row[j - i + K] * x[j];
+      }
+      x[i] = s;
+    }
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const double* row = a + static_cast<size_t>(i) * w;
+    for (int r = 0; r < nrhs; ++r) {
+      double* x = b + static_cast<size_t>(r) * ld;
+      double s = x[i];
+      if (i + K < n) {
+        s -= Seg(row + K + 2).dot(Seg(x + i + 2));
+        s -= row[K + 1] * x[i + 1];
+      } else {
+        for (int j = i + 1; j < n; ++j) s -= row[j - i + K] * x[j];
+      }
+      x[i] = s * inv[i];
+    }
+  }
+}
+
 }  // namespace
 
 BandMatrix::BandMatrix(int n, int kl, int ku)
@@ -108,6 +142,15 @@ void BandMatrix::solve(double* b) const {
     for (int j = i + 1; j <= jmax; ++j) s -= ri[j] * b[j];
     b[i] = s / ri[i];
   }
+}
+
+void BandMatrix::solve_many(double* b, int nrhs, size_t ld) const {
+  if (!inv_ok_) refresh_inverse();
+  if (kl_ == 14 && ku_ == 14) {
+    solve_fixed_many<14>(a_.data(), w_, n_, inv_.data(), b, nrhs, ld);
+    return;
+  }
+  for (int r = 0; r < nrhs; ++r) solve(b + static_cast<size_t>(r) * ld);
 }
 
 void BandMatrix::multiply(const double* x, double* y) const {

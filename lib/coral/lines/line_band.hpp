@@ -48,6 +48,10 @@ class BandMatrix {
   int factor();
   /// Solves (LU) x = b in place (b holds x on return); b.size() == size().
   void solve(double* b) const;
+  /// solve() for nrhs right-hand sides, column r at b + r·ld (column-major, ld ≥ size()): the rows
+  /// are swept once for all columns (independent dependency chains run side by side), each column
+  /// by exactly the operations of solve(), so the results are the same bits.
+  void solve_many(double* b, int nrhs, size_t ld) const;
   /// y = A x for the unfactored matrix (tests, diagnostics).
   void multiply(const double* x, double* y) const;
 

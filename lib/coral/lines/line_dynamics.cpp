@@ -240,15 +240,17 @@ void LineDynamics::factor_and_condense() {
 void LineDynamics::condense() const {
   // X(:, c) = −J_ff⁻¹ J_f,d(c);  S(c', c) = J_d(c'),d(c) + Σ_f J_d(c'),f X(f, c).
   for (int c = 0; c < ndof_; ++c) {
-    work_.setZero();
+    X_.col(c).setZero();
     const int d = dof_[c];
     for (int k = 0; k < 2 * kBand + 1; ++k) {
       const int i = d + k - kBand;
-      if (i >= 0 && i < n_ && !fixed_[static_cast<size_t>(i)]) work_[i] = jcol_[c][k];
+      if (i >= 0 && i < n_ && !fixed_[static_cast<size_t>(i)]) X_(i, c) = jcol_[c][k];
     }
-    F_.solve(work_.data());
-    ++count_.solves;
-    X_.col(c) = -work_;
+  }
+  if (ndof_ > 0) {  // all columns in one sweep of the factors (same bits as one solve per column)
+    F_.solve_many(X_.data(), ndof_, static_cast<size_t>(X_.rows()));
+    count_.solves += ndof_;
+    X_.leftCols(ndof_) = -X_.leftCols(ndof_);
   }
   S_.setZero();
   for (int r = 0; r < ndof_; ++r) {

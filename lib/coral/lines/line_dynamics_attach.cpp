@@ -122,14 +122,16 @@ void LineDynamics::attach_condense() const {
   AttachData& a = *attach_;
   const int na = static_cast<int>(a.dof.size()), nt = ndof_ + na;
   for (int c = 0; c < na; ++c) {
-    a.work.setZero();
+    a.X.col(c).setZero();
     const int d = a.dof[static_cast<size_t>(c)];
     for (int k = 0; k < kWidth; ++k) {
       const int i = d + k - kBand;
-      if (i >= 0 && i < n_ && !fixed_[static_cast<size_t>(i)]) a.work[i] = a.jcol[static_cast<size_t>(c)][static_cast<size_t>(k)];
+      if (i >= 0 && i < n_ && !fixed_[static_cast<size_t>(i)]) a.X(i, c) = a.jcol[static_cast<size_t>(c)][static_cast<size_t>(k)];
     }
-    F_.solve(a.work.data());
-    a.X.col(c) = -a.work;
+  }
+  if (na > 0) {  // one sweep for all columns (same bits as a solve per column)
+    F_.solve_many(a.X.data(), na, static_cast<size_t>(a.X.rows()));
+    a.X.leftCols(na) = -a.X.leftCols(na);
   }
   a.S.setZero(nt, nt);
   a.S.topLeftCorner(ndof_, ndof_) = S_.topLeftCorner(ndof_, ndof_);

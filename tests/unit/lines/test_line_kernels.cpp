@@ -129,3 +129,30 @@ TEST(LineKernels, FixedBandwidthSolveMatchesDense) {
     EXPECT_LT((y.tail(n - 1) - x.tail(n - 1)).cwiseAbs().maxCoeff(), 1e-15) << "n = " << n;
   }
 }
+
+TEST(LineKernels, MultiColumnSolveGivesTheBitsOfSingleSolves) {
+  for (int kb : {14, 5}) {  // the fixed-bandwidth path and the general one
+    for (int n : {20, 29, 167}) {
+      BandMatrix A(n, kb, kb);
+      for (int i = 0; i < n; ++i)
+        for (int j = std::max(0, i - kb); j <= std::min(n - 1, i + kb); ++j)
+          A(i, j) = (i == j) ? 20.0 + i : std::sin(1.0 + i * 7.0 + j * 3.0);
+      ASSERT_EQ(A.factor(), -1);
+      const int m = 6;
+      Eigen::MatrixXd B(n + 3, m);  // leading dimension n + 3 > n
+      for (int r = 0; r < m; ++r)
+        for (int i = 0; i < n + 3; ++i) B(i, r) = std::cos(0.3 * i + 1.7 * r) + (i == r ? 1.0 : 0.0);
+      Eigen::MatrixXd X = B;
+      A.solve_many(X.data(), m, static_cast<size_t>(X.rows()));
+      int differ = 0;
+      for (int r = 0; r < m; ++r) {
+        Eigen::VectorXd x = B.col(r).head(n);
+        A.solve(x.data());
+        for (int i = 0; i < n; ++i) differ += x[i] != X(i, r);
+        for (int i = n; i < n + 3; ++i) differ += X(i, r) != B(i, r);  // padding untouched
+      }
+      EXPECT_EQ(differ, 0) << "kb " << kb << ", n " << n << ": expected the bits of one solve per column, " << differ
+                           << " of " << m * (n + 3) << " values differ";
+    }
+  }
+}
