@@ -17,7 +17,7 @@ using End = lines::LineDynamics::End;
 using Idx = Eigen::Index;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 constexpr double kNearConverged = 1e-6;  ///< [m] body-point change below which the nodes are iterated
-constexpr double kStateTag = 4.2e7 + 3;  ///< marks a ConnectorLineCoupling checkpoint block (format 2)
+constexpr double kStateTag = 4.2e7 + 4;  ///< marks a ConnectorLineCoupling checkpoint block (format 3: node history)
 }  // namespace
 
 ConnectorLineCoupling::ConnectorLineCoupling(lines::LineModel model, Attachment end_a, Attachment end_b,
@@ -94,6 +94,7 @@ ConnectorLineCoupling::ConnectorLineCoupling(lines::LineModel model, Attachment 
   setup_line(*line_);
   z_.resize(nodes_.size());
   for (size_t u = 0; u < nodes_.size(); ++u) z_[u] = y_static_.segment<3>(lines::LineModel::r_index(nodes_[u].line_node));
+  zh1_ = zh2_ = z_;  // at rest
   // committed connector states at the rest geometry (friction anchors, channels)
   for (Conn& c : conn_) {
     connect::NodeState a, b;
@@ -274,11 +275,15 @@ void ConnectorLineCoupling::trial(double t, std::span<const Vec3> x, bool static
     tmp_.noalias() -= y_ * dx;
     for (size_t u = 0; u < nodes_.size(); ++u) z_[u] += tmp_.segment<3>(3 * static_cast<Idx>(u));
   } else if (!statics) {
-    const double dt = dopt_.dt;
+    // predictor of the connector nodes from their committed POSITIONS only, quadratic extrapolation
+    // z = 3 z_n − 3 z_{n−1} + z_{n−2} (exact for motions quadratic in t). Not y + dt v + dt²/2 a of
+    // the line node: on a tensioner stopper the riser-top mode has ω dt ≫ 1 and the trapezoidal
+    // rule keeps its velocity and acceleration as an undamped ±oscillation from step to step while
+    // the positions stay smooth (doc/drafts/tensioner-robust.md); that predictor put the first
+    // iterate ~0.9 m off the converged node, across the stop, and the line Newton failed.
     for (size_t u = 0; u < nodes_.size(); ++u) {
       const int r = lines::LineModel::r_index(nodes_[u].line_node);
-      z_[u] = line_->y().segment<3>(r) + dt * line_->velocity().segment<3>(r) +
-              0.5 * dt * dt * line_->acceleration().segment<3>(r);
+      z_[u] = 3.0 * (line_->y().segment<3>(r) - zh1_[u]) + zh2_[u];
     }
   }
   fresh_ = false;
@@ -324,6 +329,7 @@ void ConnectorLineCoupling::commit(bool statics) {
     for (Vec3& v : vn_) v.setZero();
     for (size_t u = 0; u < nodes_.size(); ++u)
       z_[u] = y_static_.segment<3>(lines::LineModel::r_index(nodes_[u].line_node));
+    zh1_ = zh2_ = z_;  // at rest
     for (Conn& c : conn_) {
       c.spec.connector->set_static(false);
       connect::NodeState a, b;
@@ -331,6 +337,10 @@ void ConnectorLineCoupling::commit(bool statics) {
       c.spec.connector->commit(t0_, a, b);  // anchors stuck guides at the equilibrium
     }
   } else {
+    for (size_t u = 0; u < nodes_.size(); ++u) {  // position history of the predictor
+      zh2_[u] = zh1_[u];
+      zh1_[u] = line_->y().segment<3>(lines::LineModel::r_index(nodes_[u].line_node));
+    }
     line_->commit();
     for (size_t p = 0; p < att_.size(); ++p) {
       const Vec3 v = 2.0 * (xprev_[p] - xn_[p]) / dopt_.dt - vn_[p];
@@ -374,6 +384,7 @@ void ConnectorLineCoupling::state_fields(lines::StateArchive& ar) {
   ar(y_static_), ar(model_.end_a.position), ar(model_.end_b.position), ar(t_last_), ar(line_trials_),
       ar(regime_switches_);
   for (size_t p = 0; p < att_.size(); ++p) ar(xn_[p]), ar(vn_[p]), ar(force_[p]);
+  for (size_t u = 0; u < nodes_.size(); ++u) ar(zh1_[u]), ar(zh2_[u]);
   ar(tangent_);
 }
 

@@ -15,7 +15,9 @@
 ///   z ← z + A_zz⁻¹ (r_z − A_zx Δx)        (Δx: change of the body points since the last trial)
 /// then one line trial; the force and tangent returned to the simulator are
 ///   F_eff = F_x − K_xz A_zz⁻¹ r_z,   S_eff = K_xx − K_xz A_zz⁻¹ A_zx,
-/// i.e. Newton on the full coupled system. When the body Newton is nearly converged (|Δx| below
+/// i.e. Newton on the full coupled system. Predictor of a step (first trial): the nodes by quadratic
+/// extrapolation of their committed positions, z = 3 z_n − 3 z_{n−1} + z_{n−2} (their Newmark velocity
+/// and acceleration carry an undamped step-to-step oscillation on a stiff stopper). When the body Newton is nearly converged (|Δx| below
 /// 1e-6 m) the nodes are iterated to |A_zz⁻¹ r_z| < node_tolerance, the connectors' trial regimes
 /// are checked (stick ↔ slip: Connector::trial_regime) and, on a switch, the step is iterated
 /// further with the new regime (a re-solve of the step).
@@ -142,6 +144,7 @@ class ConnectorLineCoupling final : public PointCoupling {
   // per-step state
   bool fresh_ = true;
   std::vector<Vec3> z_, xprev_, xn_, vn_;   ///< node trial positions; attachment points: last trial, committed
+  std::vector<Vec3> zh1_, zh2_;             ///< committed node positions at t_{n−1}, t_{n−2} (node predictor)
   std::vector<Vec3> force_;
   MatX tangent_;
   // work space of the elimination (allocated once)
