@@ -1,7 +1,7 @@
 # CORAL study: the tensioner study of templates/studies/tensioner.yaml at a reduced duration, for
 # `make demo` (a few minutes on 2 cores once coral-sim and coral-decay exist):
 #   coral-report templates/studies/tensioner_demo.yaml -o demo/tensioner
-# Differences from the full study: 600 s storms (100 s ramp) instead of 3 hours, dt 0.25 s and 100
+# Differences from the full study: 600 s storms (100 s ramp) instead of 3 hours, dt 0.125 s and 100
 # wave components instead of 0.1 s and 200, shorter decay records. The statistics of 500 s of record
 # are not design values (the 3-hour MPM column is an extrapolation); the report says so in its
 # description. Everything else (variants, seeds,
@@ -23,9 +23,9 @@ set:                                   # for every variant
   analysis.time.duration: 600          # [s] demo storms (full study: 10800)
   analysis.time.ramp: 100              # [s] excluded from the statistics and spectra
   analysis.time.seed: 1                # shared by all storms: compared variants see the same sea
-  analysis.time.dt: 0.25               # [s] demo step (base case: 0.1). Open: the 1000-year nonlinear storm of
-                                       # this demo sea (100 components) stops at 451 s (riser ttr4 line Newton)
-                                       # at dt 0.25 s and at 0.125 s alike, so the step is not the cause
+  analysis.time.dt: 0.125              # [s] demo step (base case: 0.1). All six storms complete at 0.125 s
+                                       # (doc/drafts/tensioner-robust.md); at 0.25 s the 1000-year nonlinear
+                                       # storm still stops at 576.5 s (riser ttr4 line Newton, open)
   analysis.time.wave_grid.n: 100       # demo wave components (base case: 200)
 
 variants:
