@@ -43,34 +43,38 @@ struct AiryWaveCache final : WaveCache {
   std::vector<double> su, sa, sw, sz;      ///< scratch per component
 };
 
-// Taylor coefficients 1/n! (n = 2 … 13).
-constexpr double kF2 = 1.0 / 2, kF3 = 1.0 / 6, kF4 = 1.0 / 24, kF5 = 1.0 / 120, kF6 = 1.0 / 720, kF7 = 1.0 / 5040,
-                 kF8 = 1.0 / 40320, kF9 = 1.0 / 362880, kF10 = 1.0 / 3628800, kF11 = 1.0 / 39916800,
-                 kF12 = 1.0 / 479001600, kF13 = 1.0 / 6227020800;
+/// Taylor coefficients of cosh (1/(2m)!) and sinh/x (1/(2m+1)!), m = 0 … 6.
+constexpr double kEven[7] = {1.0, 1.0 / 2, 1.0 / 24, 1.0 / 720, 1.0 / 40320, 1.0 / 3628800, 1.0 / 479001600};
+constexpr double kOdd[7] = {1.0, 1.0 / 6, 1.0 / 120, 1.0 / 5040, 1.0 / 362880, 1.0 / 39916800, 1.0 / 6227020800};
 
-/// Per-component terms of the batch sums at one point (offset dz, dxi, deta from its cell reference):
-/// su = aω C cos θ, sa = −aω² C sin θ, sw = −aω S sin θ, sz = −aω² S cos θ (see AiryWaveField).
-/// e^{±k δz} = cosh ± sinh and e^{i y}, y = −k·δ, by their Taylor series to degree 13 (|x|, |y| ≤ 1/4).
-/// x86-64 with GCC: an AVX2 clone besides the baseline one, chosen at load time (the same IEEE
-/// multiplies and adds — AVX2 without FMA — so both clones give the same bits).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void batch_terms(size_t nc, double dz, double dxi, double deta, const double* __restrict kk,
-                 const double* __restrict kx, const double* __restrict ke, const double* __restrict aw,
-                 const double* __restrict aw2, const double* __restrict qr, const double* __restrict qi,
-                 const double* __restrict ep, const double* __restrict em, const double* __restrict tr,
-                 const double* __restrict ti, double* __restrict su, double* __restrict sa, double* __restrict sw,
-                 double* __restrict sz) {
-  for (size_t n = 0; n < nc; ++n) {
+/// Σ_{m ≤ M} u^m c[m] by Horner.
+template <int M>
+[[gnu::always_inline]] inline double horner(const double* c, double u) {
+  double s = c[M];
+  for (int m = M - 1; m >= 0; --m) s = s * u + c[m];
+  return s;
+}
+
+/// Per-component terms of the batch sums at one point (offset dz, dxi, deta from its cell reference)
+/// for the components n0 ≤ n < n1: su = aω C cos θ, sa = −aω² C sin θ, sw = −aω S sin θ,
+/// sz = −aω² S cos θ (see AiryWaveField). e^{±k δz} = cosh ± sinh and e^{i y}, y = −k·δ, by their
+/// Taylor series to degree 2M + 1 (cos y = cosh-series at −y², sin y likewise).
+template <int M>
+[[gnu::always_inline]] inline void terms(size_t n0, size_t n1, double dz, double dxi, double deta,
+                                         const double* __restrict kk, const double* __restrict kx,
+                                         const double* __restrict ke, const double* __restrict aw,
+                                         const double* __restrict aw2, const double* __restrict qr,
+                                         const double* __restrict qi, const double* __restrict ep,
+                                         const double* __restrict em, const double* __restrict tr,
+                                         const double* __restrict ti, double* __restrict su, double* __restrict sa,
+                                         double* __restrict sw, double* __restrict sz) {
+  for (size_t n = n0; n < n1; ++n) {
     const double x = kk[n] * dz, x2 = x * x;
-    const double ch = 1.0 + x2 * (kF2 + x2 * (kF4 + x2 * (kF6 + x2 * (kF8 + x2 * (kF10 + x2 * kF12)))));
-    const double sh = x * (1.0 + x2 * (kF3 + x2 * (kF5 + x2 * (kF7 + x2 * (kF9 + x2 * (kF11 + x2 * kF13))))));
-    const double y = -(kx[n] * dxi + ke[n] * deta), y2 = y * y;
-    const double cy = 1.0 - y2 * (kF2 - y2 * (kF4 - y2 * (kF6 - y2 * (kF8 - y2 * (kF10 - y2 * kF12)))));
-    const double sy = y * (1.0 - y2 * (kF3 - y2 * (kF5 - y2 * (kF7 - y2 * (kF9 - y2 * (kF11 - y2 * kF13))))));
-    const double P = ep[n] * (ch + sh), M = em[n] * (ch - sh);
-    const double C = P + M, S = P - M;  // cosh k(z+h)/sinh kh, sinh k(z+h)/sinh kh
+    const double ch = horner<M>(kEven, x2), sh = x * horner<M>(kOdd, x2);
+    const double y = -(kx[n] * dxi + ke[n] * deta), u = -(y * y);
+    const double cy = horner<M>(kEven, u), sy = y * horner<M>(kOdd, u);
+    const double P = ep[n] * (ch + sh), Q = em[n] * (ch - sh);
+    const double C = P + Q, S = P - Q;  // cosh k(z+h)/sinh kh, sinh k(z+h)/sinh kh
     const double sr = qr[n] * cy - qi[n] * sy, si = qr[n] * sy + qi[n] * cy;  // e^{−i k·p}
     const double cs = sr * tr[n] - si * ti[n], sn = sr * ti[n] + si * tr[n];  // cos θ, sin θ
     su[n] = aw[n] * C * cs;
@@ -78,6 +82,24 @@ void batch_terms(size_t nc, double dz, double dxi, double deta, const double* __
     sw[n] = -aw[n] * S * sn;
     sz[n] = -aw2[n] * S * cs;
   }
+}
+
+/// All components, sorted by their bound ρ (AiryWaveField): [0, n1) with |x|, |y| ≤ 1/64 to degree 7
+/// (first omitted term < 9e-20), [n1, n2) with ≤ 1/16 to degree 9 (< 3e-19), the rest (≤ 1/4) to
+/// degree 13 (< 5e-20). x86-64 with GCC: an AVX2 clone besides the baseline one, chosen at load
+/// time (the same IEEE multiplies and adds — AVX2 without FMA — so both clones give the same bits).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void batch_terms(size_t n1, size_t n2, size_t nc, double dz, double dxi, double deta, const double* __restrict kk,
+                 const double* __restrict kx, const double* __restrict ke, const double* __restrict aw,
+                 const double* __restrict aw2, const double* __restrict qr, const double* __restrict qi,
+                 const double* __restrict ep, const double* __restrict em, const double* __restrict tr,
+                 const double* __restrict ti, double* __restrict su, double* __restrict sa, double* __restrict sw,
+                 double* __restrict sz) {
+  terms<3>(0, n1, dz, dxi, deta, kk, kx, ke, aw, aw2, qr, qi, ep, em, tr, ti, su, sa, sw, sz);
+  terms<4>(n1, n2, dz, dxi, deta, kk, kx, ke, aw, aw2, qr, qi, ep, em, tr, ti, su, sa, sw, sz);
+  terms<6>(n2, nc, dz, dxi, deta, kk, kx, ke, aw, aw2, qr, qi, ep, em, tr, ti, su, sa, sw, sz);
 }
 
 }  // namespace
@@ -126,6 +148,28 @@ AiryWaveField::AiryWaveField(const env::WaveComponents& c, double depth)
   cell_xi_ = kxi_max > 0.0 ? 2.0 * budget / kxi_max : kHuge;
   cell_eta_ = collinear ? 0.0 : 2.0 * budget / keta_max;
   cell_z_ = k_max > 0.0 ? 0.5 / k_max : kHuge;
+  // Bound of the Taylor arguments per component, max(|k δz|, |k·δ|) ≤ ρ/4 with ρ ≤ 1: the components
+  // are ordered by ρ (sums in that order) so that the small-wave-number majority takes shorter series.
+  std::vector<double> rho(nc);
+  for (size_t n = 0; n < nc; ++n) {
+    const double xb = std::abs(k_[n]) * 0.5 * cell_z_;
+    const double yb = std::abs(kxi_[n]) * 0.5 * cell_xi_ + std::abs(keta_[n]) * 0.5 * cell_eta_;
+    rho[n] = 4.0 * std::max(xb, yb);
+  }
+  std::vector<size_t> order(nc);
+  for (size_t n = 0; n < nc; ++n) order[n] = n;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return rho[a] < rho[b]; });
+  for (std::vector<double>* v : {&k_, &kxi_, &keta_, &aw_, &aw2_, &cbv_, &sbv_, &om_, &ph_, &dinv_}) {
+    std::vector<double> w(nc);
+    for (size_t n = 0; n < nc; ++n) w[n] = (*v)[order[n]];
+    *v = std::move(w);
+  }
+  n1_ = n2_ = 0;
+  for (size_t n = 0; n < nc; ++n) {
+    const double r = rho[order[n]];
+    if (r <= 1.0 / 16.0) n1_ = n + 1;
+    if (r <= 1.0 / 4.0) n2_ = n + 1;
+  }
 }
 
 std::shared_ptr<WaveCache> AiryWaveField::make_cache(size_t points) const {
@@ -180,7 +224,7 @@ void AiryWaveField::kinematics_batch(std::span<const Vec3> p, double t, std::spa
       c.key_z[i] = jz;
     }
     const double dxi = xi - xi_r, deta = eta - eta_r, dz = z - z_r;
-    batch_terms(nc, dz, dxi, deta, k_.data(), kxi_.data(), keta_.data(), aw_.data(), aw2_.data(), qr, qi, ep, em,
+    batch_terms(n1_, n2_, nc, dz, dxi, deta, k_.data(), kxi_.data(), keta_.data(), aw_.data(), aw2_.data(), qr, qi, ep, em,
                 c.tr.data(), c.ti.data(), c.su.data(), c.sa.data(), c.sw.data(), c.sz.data());
     const double* su = c.su.data();
     const double* sa = c.sa.data();

@@ -16,8 +16,9 @@
 /// and point. The point is split p = p_ref + δ with p_ref on a fixed grid of cells (size Δ_h along
 /// and across the mean heading, Δ_z in depth, chosen so that |k_n δ·e_n| ≤ 1/4 and |k_n δz| ≤ 1/4
 /// for every component); per point the cache keeps e^{−i k_n ξ_ref} and the depth factors at z_ref
-/// (recomputed only when the point enters another cell), and the factors of δ are degree-13 Taylor
-/// polynomials of cos/sin and cosh/sinh (truncation < 1e-19 relative), times the component's time
+/// (recomputed only when the point enters another cell), and the factors of δ are Taylor
+/// polynomials of cos/sin and cosh/sinh (degree 7, 9 or 13 by the component's k relative to the
+/// largest; truncation < 3e-19 relative), times the component's time
 /// phasor e^{i(ω_n t + φ_n)} (one sincos per component and call). The result is a pure function of
 /// (p, t) — the cell of a point does not depend on its history — so restarts stay bit-exact; it
 /// equals kinematics() to round-off.
@@ -77,7 +78,9 @@ class AiryWaveField final : public WaveField {
   // Batch evaluation (structure of arrays over the components).
   double cb0_ = 1.0, sb0_ = 0.0;              ///< mean heading direction (ξ axis)
   double cell_xi_ = 0.0, cell_eta_ = 0.0, cell_z_ = 0.0;  ///< [m] cell sizes (cell_eta_ 0: collinear sea)
-  std::vector<double> k_, kxi_, keta_, aw_, aw2_, cbv_, sbv_, om_, ph_, dinv_;  ///< dinv = 1/(1 − e^{−2kh})
+  /// Per component, ordered by the Taylor bound ρ (line_waves.cpp); dinv = 1/(1 − e^{−2kh}).
+  std::vector<double> k_, kxi_, keta_, aw_, aw2_, cbv_, sbv_, om_, ph_, dinv_;
+  size_t n1_ = 0, n2_ = 0;  ///< components [0, n1_) with ρ ≤ 1/16, [0, n2_) with ρ ≤ 1/4
 };
 
 }  // namespace coral::lines
