@@ -34,9 +34,11 @@ demo: deps build
 	$(BUILD_DIR)/bin/coral-rao templates/seed_spar.yaml -o $(DEMO_DIR)
 	$(BUILD_DIR)/bin/coral-rao templates/seed_spar_wamit.yaml -o $(DEMO_DIR)/database
 	$(BUILD_DIR)/bin/coral-report templates/studies/spar_screening.yaml -o $(DEMO_DIR)/screening
+	$(BUILD_DIR)/bin/coral-report templates/studies/tensioner_demo.yaml -o $(DEMO_DIR)/tensioner -j $(JOBS)
 	@echo "demo results and plots: $(DEMO_DIR)/ (summary.json, rao.csv, natural_periods.csv, response.csv, *.png, *.svg)"
 	@echo "the same spar on the generated database data/spar: $(DEMO_DIR)/database/"
 	@echo "demo report: $(DEMO_DIR)/screening/report.html (three seed-spar variants compared)"
+	@echo "tensioner study (600-s storms, not design values): $(DEMO_DIR)/tensioner/report.html"
 
 bench: deps build
 	bash bench/run_all.sh $(BUILD_DIR)
