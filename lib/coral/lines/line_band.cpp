@@ -14,65 +14,49 @@ namespace {
 /// The neighbour term (j = i ∓ 1) is kept out of the dot product: the dot product of row i then
 /// does not wait for the previous row's result, and the dependency chain from row to row is a single
 /// multiply-subtract (the substitutions are latency-bound otherwise).
+///
+/// Forward substitution of row i (unit lower factor) on the column x.
+template <int K>
+inline void forward_row(const double* row, int i, double* x) {
+  using Seg = Eigen::Map<const Eigen::Matrix<double, K - 1, 1>>;
+  double s = x[i];
+  if (i >= K) {
+    s -= Seg(row).dot(Seg(x + i - K));
+    s -= row[K - 1] * x[i - 1];
+  } else {
+    for (int j = 0; j < i; ++j) s -= row[j - i + K] * x[j];
+  }
+  x[i] = s;
+}
+
+/// Back substitution of row i (upper factor, reciprocal pivot inv_i) on the column x.
+template <int K>
+inline void backward_row(const double* row, int i, int n, double inv_i, double* x) {
+  using Seg = Eigen::Map<const Eigen::Matrix<double, K - 1, 1>>;
+  double s = x[i];
+  if (i + K < n) {
+    s -= Seg(row + K + 2).dot(Seg(x + i + 2));
+    s -= row[K + 1] * x[i + 1];
+  } else {
+    for (int j = i + 1; j < n; ++j) s -= row[j - i + K] * x[j];
+  }
+  x[i] = s * inv_i;
+}
+
 template <int K>
 void solve_fixed(const double* a, size_t w, int n, const double* inv, double* b) {
-  using Seg = Eigen::Map<const Eigen::Matrix<double, K - 1, 1>>;
-  for (int i = 0; i < n; ++i) {
-    const double* row = a + static_cast<size_t>(i) * w;  // row[j − i + K] = A(i, j)
-    double s = b[i];
-    if (i >= K) {
-      s -= Seg(row).dot(Seg(b + i - K));
-      s -= row[K - 1] * b[i - 1];
-    } else {
-      for (int j = 0; j < i; ++j) s -= row[j - i + K] * b[j];
-    }
-    b[i] = s;
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    const double* row = a + static_cast<size_t>(i) * w;
-    double s = b[i];
-    if (i + K < n) {
-      s -= Seg(row + K + 2).dot(Seg(b + i + 2));
-      s -= row[K + 1] * b[i + 1];
-    } else {
-      for (int j = i + 1; j < n; ++j) s -= row[j - i + K] * b[j];
-    }
-    b[i] = s * inv[i];
-  }
+  for (int i = 0; i < n; ++i) forward_row<K>(a + static_cast<size_t>(i) * w, i, b);  // row[j − i + K] = A(i, j)
+  for (int i = n - 1; i >= 0; --i) backward_row<K>(a + static_cast<size_t>(i) * w, i, n, inv[i], b);
 }
 
 /// solve_fixed for nrhs columns b + r ld, row by row (the same operations per column).
 template <int K>
 void solve_fixed_many(const double* a, size_t w, int n, const double* inv, double* b, int nrhs, size_t ld) {
-  using Seg = Eigen::Map<const Eigen::Matrix<double, K - 1, 1>>;
-  for (int i = 0; i < n; ++i) {
-    const double* row = a + static_cast<size_t>(i) * w;
-    for (int r = 0; r < nrhs; ++r) {
-      double* x = b + static_cast<size_t>(r) * ld;
-      double s = x[i];
-      if (i >= K) {
-        s -= Seg(row).dot(Seg(x + i - K));
-        s -= row[K - 1] * x[i - 1];
-      } else {
-        for (int j = 0; j < i; ++j) s -= row[j - i + K] * x[j];
-      }
-      x[i] = s;
-    }
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    const double* row = a + static_cast<size_t>(i) * w;
-    for (int r = 0; r < nrhs; ++r) {
-      double* x = b + static_cast<size_t>(r) * ld;
-      double s = x[i];
-      if (i + K < n) {
-        s -= Seg(row + K + 2).dot(Seg(x + i + 2));
-        s -= row[K + 1] * x[i + 1];
-      } else {
-        for (int j = i + 1; j < n; ++j) s -= row[j - i + K] * x[j];
-      }
-      x[i] = s * inv[i];
-    }
-  }
+  for (int i = 0; i < n; ++i)
+    for (int r = 0; r < nrhs; ++r) forward_row<K>(a + static_cast<size_t>(i) * w, i, b + static_cast<size_t>(r) * ld);
+  for (int i = n - 1; i >= 0; --i)
+    for (int r = 0; r < nrhs; ++r)
+      backward_row<K>(a + static_cast<size_t>(i) * w, i, n, inv[i], b + static_cast<size_t>(r) * ld);
 }
 
 }  // namespace
