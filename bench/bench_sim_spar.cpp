@@ -12,10 +12,11 @@
 // The case: WAMIT-type hull (convolution radiation, first-order excitation, Newman second-
 // order slow drift), wind (API spectrum on the topsides area), current (on the hull's drag members
 // and, since this change, on the lines), 9 mooring lines + 8 risers of ~20 elements.
-// 3-hour 100-year storm (doc/drafts/sim-performance.md): with --tensioner-risers the Morison hull
-// completes at dt 0.2 s; the WAMIT hull does not (a fast, growing pitch-surge oscillation with the
-// riser tensions rising to ~10 MN after 4,700-6,200 s, then a line Newton failure), with EI = 0 or
-// the riser's EI in the soft segment, dt 0.1 or 0.2 s, with or without riser axial damping.
+// 3-hour 100-year storm (doc/performance.md, "The 3-hour WAMIT-hull storm"): with --tensioner-risers
+// the Morison hull completes at dt 0.2 s; the WAMIT hull's antisymmetric sway-yaw-roll mode grows
+// from round-off under the storm (the same growth per window at dt 0.1 and 0.2 s) until the spar
+// spins at ~6,200 s; with a yaw damping of 1.1e8 N m s/rad (--set bodies[0].linear_damping=...,
+// about 5 % of critical, an assumption) the 3 hours complete.
 // Prints the build time, the wall and thread-CPU (CLOCK_THREAD_CPUTIME_ID) time of the time loop
 // and their real-time factors, Newton iterations per step, and the motions; --accuracy repeats the
 // run at dt/2 and prints the max / RMS difference of surge, heave, pitch and the fairlead tension of
