@@ -21,15 +21,8 @@ check "uninterrupted run exit code 0 (got $rc)" test $rc -eq 0
 # killed after its first checkpoint (t = 4 s) and continued with --restart, the SAME duration: the
 # storm's load records (wind, second-order forces) are synthesised over the run's duration, so a run
 # stopped by a shorter duration has different last-step loads and cannot be compared bit for bit
-"$bin/coral-sim" "$case" -o "$tmp/kill" "${common[@]}" --set analysis.time.duration=16 > "$tmp/kill.log" 2>&1 &
-pid=$!; cli_pids+=("$pid")
-for _ in $(seq 1 6000); do
-  [ -e "$tmp/kill/checkpoint.bin" ] && break
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.02
-done
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
+kill_after_checkpoint "$tmp/kill" "$tmp/kill.log" \
+  "$bin/coral-sim" "$case" -o "$tmp/kill" "${common[@]}" --set analysis.time.duration=16
 check "killed run left a checkpoint" test -s "$tmp/kill/checkpoint.bin"
 "$bin/coral-sim" "$case" -o "$tmp/kill" "${common[@]}" --set analysis.time.duration=16 \
   --restart "$tmp/kill/checkpoint.bin" > "$tmp/kill2.log" 2>&1

@@ -27,15 +27,8 @@ check "stopped + restarted timeseries.csv identical to the uninterrupted one" \
 check "stopped + restarted statistics.csv identical" cmp -s "$tmp/full/statistics.csv" "$tmp/stop/statistics.csv"
 
 # 2. killed after its first checkpoint (a long run, so that it is still running), then continued to 40 s
-"$bin/coral-sim" "$case" -o "$tmp/kill" -q "${common[@]}" --set analysis.time.duration=3600 > "$tmp/kill.log" 2>&1 &
-pid=$!; cli_pids+=("$pid")
-for _ in $(seq 1 1200); do
-  [ -e "$tmp/kill/checkpoint.bin" ] && break
-  kill -0 "$pid" 2>/dev/null || break
-  sleep 0.05
-done
-kill -9 "$pid" 2>/dev/null
-wait "$pid" 2>/dev/null
+kill_after_checkpoint "$tmp/kill" "$tmp/kill.log" \
+  "$bin/coral-sim" "$case" -o "$tmp/kill" -q "${common[@]}" --set analysis.time.duration=3600
 
 check "killed run left a checkpoint" test -s "$tmp/kill/checkpoint.bin"
 check "killed run left no complete-looking timeseries.csv" test ! -e "$tmp/kill/timeseries.csv"

@@ -35,3 +35,20 @@ report_check() {
   if [ $rc -ne 0 ]; then echo "FAIL: report_check $1: $(grep -c '^FAIL' "$log") check(s) failed (exit code $rc)"; fail=1; fi
   return $rc
 }
+
+# kill_after_checkpoint <output folder> <log> <command...>: starts the command in the background and
+# kills it (SIGKILL) as soon as <output folder>/checkpoint.bin exists, or when it ends by itself
+# (waits at most 120 s): a run interrupted after its first checkpoint, for the restart tests.
+kill_after_checkpoint() {
+  local out=$1 log=$2; shift 2
+  "$@" > "$log" 2>&1 &
+  local pid=$!; cli_pids+=("$pid")
+  for _ in $(seq 1 6000); do
+    [ -e "$out/checkpoint.bin" ] && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.02
+  done
+  kill -9 "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  return 0
+}
