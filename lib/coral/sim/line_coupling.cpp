@@ -6,6 +6,7 @@
 #include "coral/core/error.hpp"
 #include "coral/lines/mooring_system.hpp"
 #include "coral/lines/state_archive.hpp"
+#include "coral/sim/load_common.hpp"
 
 namespace coral::sim {
 
@@ -13,14 +14,10 @@ namespace {
 constexpr double kCouplingStateTag = 4.2e7 + 2;  ///< marks a LineCoupling block (format 2)
 }  // namespace
 
-double RampedWaveField::factor(double t) const {
-  return t <= 0.0 ? 0.0 : 0.5 * (1.0 - std::cos(kPi * t / ramp_));
-}
-
 void RampedWaveField::kinematics(const Vec3& p, double t, Vec3& u, Vec3& dudt) const {
   inner_->kinematics(p, t, u, dudt);
   if (ramp_ > 0.0 && t < ramp_) {
-    const double r = factor(t);
+    const double r = load_ramp(t, ramp_);
     u *= r;
     dudt *= r;
   }
@@ -30,7 +27,7 @@ void RampedWaveField::kinematics_batch(std::span<const Vec3> p, double t, std::s
                                        lines::WaveCache* cache) const {
   inner_->kinematics_batch(p, t, u, dudt, cache);
   if (ramp_ > 0.0 && t < ramp_) {
-    const double r = factor(t);
+    const double r = load_ramp(t, ramp_);
     for (size_t i = 0; i < p.size(); ++i) {
       u[i] *= r;
       dudt[i] *= r;

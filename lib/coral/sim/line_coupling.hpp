@@ -29,7 +29,6 @@ class RampedWaveField final : public lines::WaveField {
                         lines::WaveCache* cache) const override;
 
  private:
-  double factor(double t) const;  ///< r(t)
   std::shared_ptr<const lines::WaveField> inner_;
   double ramp_ = 0.0;
 };
