@@ -19,29 +19,24 @@ double Seabed::penetration(const Vec3& p) const {
 
 Vec3 Current::velocity(double z, Vec3* dvdz) const {
   const Vec3 e(std::cos(heading_rad), std::sin(heading_rad), 0.0);
-  if (dvdz) dvdz->setZero();
-  if (depth.empty() || z > 0.0) return Vec3::Zero();
-  const double d = -z;
-  if (d <= depth.front()) return speed.front() * e;
-  if (d >= depth.back()) return speed.back() * e;
-  const auto it = std::upper_bound(depth.begin(), depth.end(), d);
-  const size_t j = static_cast<size_t>(it - depth.begin());
-  const double d0 = depth[j - 1], d1 = depth[j];
-  const double slope = (speed[j] - speed[j - 1]) / (d1 - d0);  // dU/dd
-  if (dvdz) *dvdz = -slope * e;                                // d/dz = -d/dd
-  return (speed[j - 1] + slope * (d - d0)) * e;
+  double slope = 0.0;
+  const double u = speed_at(z, &slope);
+  if (dvdz) *dvdz = slope * e;
+  return u * e;
 }
 
-double Current::speed_at(double z) const {
-  if (depth.empty() || z > 0.0) return 0.0;
-  const double d = -z;
+double Current::speed_at(double z, double* slope) const {
+  if (slope) *slope = 0.0;
+  if (depth.empty()) return 0.0;
+  const double d = -z;  // depth below the mean water level; above it (d < 0) the surface value
   if (d <= depth.front()) return speed.front();
   if (d >= depth.back()) return speed.back();
   const auto it = std::upper_bound(depth.begin(), depth.end(), d);
   const size_t j = static_cast<size_t>(it - depth.begin());
   const double d0 = depth[j - 1], d1 = depth[j];
-  const double slope = (speed[j] - speed[j - 1]) / (d1 - d0);
-  return speed[j - 1] + slope * (d - d0);
+  const double dudd = (speed[j] - speed[j - 1]) / (d1 - d0);  // dU/dd
+  if (slope) *slope = -dudd;                                   // d/dz = −d/dd
+  return speed[j - 1] + dudd * (d - d0);
 }
 
 double Attachment::vertical_force(double rho, double g, double z) const {

@@ -85,10 +85,14 @@ struct Current {
   double heading_rad = 0.0;
   std::vector<double> depth, speed;   ///< [m] ascending, [m/s]
   bool defined() const { return !depth.empty(); }
-  /// Velocity at height z [m] (z ≤ 0 in water) and its derivative d V / d z.
+  /// Velocity at height z [m] and its derivative d V / d z. Above the mean water level the surface
+  /// value holds: the dynamic drag is faded by the submerged fraction over ± half a diameter about
+  /// z = 0 (line_dynamic_element.cpp), and a current cut off at z = 0 would make that residual jump
+  /// by half the surface drag there (a line Newton cycling between two iterates).
   Vec3 velocity(double z, Vec3* dvdz = nullptr) const;
-  /// Speed at height z [m/s] (the profile only; velocity = speed · (cos, sin, 0) of the heading).
-  double speed_at(double z) const;
+  /// Speed at height z [m/s] (the profile only; velocity = speed · (cos, sin, 0) of the heading);
+  /// slope: d speed / d z [1/s] if not null.
+  double speed_at(double z, double* slope = nullptr) const;
 };
 
 /// Point attachment (clump weight, buoy) at arc length s from end A.

@@ -99,6 +99,51 @@ TEST(LineKernels, ResidualKernelMatchesFullKernel) {
   }
 }
 
+TEST(LineKernels, ResidualIsContinuousAcrossTheWaterLine) {
+  // The top element of kernel_line() reaches z = +0.05 m, inside the ±D/2 band where the drag is
+  // faded by the submerged fraction. Lifting it through z = 0 in small steps, the residual must
+  // change by O(step): a current cut off at z = 0 made it jump by half the surface drag (the riser
+  // line Newton of the 3-hour 1000-year storm cycled between two iterates on that jump).
+  const LineModel m = kernel_line();
+  const StaticSolution st = solve_statics(m);
+  DynamicEvalContext ctx;
+  ctx.model = &m;
+  ctx.static_model = &m;
+  ctx.cm = 1.0 / (0.25 * 0.01);
+  ctx.cc = 0.5 / (0.25 * 0.1);
+  ctx.cache_seabed();
+  const int e = m.element_count() - 1;
+  const DynamicElementData d = make_dynamic_element_data(m, e, 1e-3, 0.0);
+  double v[15] = {}, a[15] = {}, y0[15];
+  for (int k = 0; k < 15; ++k) y0[k] = st.y[8 * e + k];
+  const double dz = 1e-4;  // [m] lift per step, over ±3 m: every Gauss point near the top crosses z = 0
+  const int half = 30000;
+  double worst = 0.0, worst_z = 0.0;
+  Vec15 R_prev;
+  for (int step = 0; step <= 2 * half; ++step) {
+    double y[15];
+    for (int k = 0; k < 15; ++k) y[k] = y0[k];
+    for (int node : {0, 8}) y[node + 2] += (step - half) * dz;  // both end positions, z component
+    Vec15 R;
+    Mat15 K;
+    dynamic_element(ctx, d, y, v, a, nullptr, nullptr, nullptr, R, &K);
+    if (step > 0) {
+      const double jump = (R - R_prev).cwiseAbs().maxCoeff();
+      if (jump > worst) {
+        worst = jump;
+        worst_z = y[10];
+      }
+    }
+    R_prev = R;
+  }
+  // Smooth terms change by |∂R/∂z| dz per step: the buoyancy fade over one diameter, ~7 N at most;
+  // the old cut-off jumped by ~1.5 kN (½ · ½ρ C_d D U² · W l at 1.2 m/s).
+  std::printf("largest residual change per %.0e m lift across the water line: %.4g N (top at z = %.4f m)\n", dz, worst,
+              worst_z);
+  EXPECT_LT(worst, 50.0) << "the element residual jumps by " << worst << " N when its top is at z = " << worst_z
+                        << " m: a load is cut off at the water line instead of faded";
+}
+
 TEST(LineKernels, FixedBandwidthSolveMatchesDense) {
   for (int n : {20, 29, 30, 167}) {
     const int kb = 14;
