@@ -140,31 +140,31 @@ void LineDynamics::update_waves() {
   waves_->kinematics_batch(wave_points_, t1, uw_, duw_, wave_cache_.get());
 }
 
-void LineDynamics::predict() {
+void LineDynamics::predict(bool kinematic) {
   const double dt = opt_.dt;
+  auto predicted = [&](int i) { return kinematic ? yn_[i] + dt * vn_[i] + 0.5 * dt * dt * an_[i] : yn_[i]; };
   for (int i = 0; i < n_; ++i) {
     const size_t u = static_cast<size_t>(i);
     if (fixed_[u])
       y_[i] = yn_[i];
     else if (is_lambda_[u])
-      y_[i] = opt_.lambda_extrapolation ? 2.0 * yn_[i] - yp_[i] : yn_[i];  // linear in time
+      y_[i] = kinematic && opt_.lambda_extrapolation ? 2.0 * yn_[i] - yp_[i] : yn_[i];  // linear in time
     else
-      y_[i] = yn_[i] + dt * vn_[i] + 0.5 * dt * dt * an_[i];
+      y_[i] = predicted(i);
   }
   if (opt_.end_predictor && factored_ && ndof_ > 0) {
     if (!condensed_) condense();
-    // Driven ends: their kinematic prediction vs the target; the free unknowns follow linearly.
+    // Driven ends: their prediction vs the target; the free unknowns follow linearly.
     for (int c = 0; c < ndof_; ++c) {
       const int d = dof_[c];
       const int e = d >= node_index_[1] && driven_[1] ? 1 : 0;
-      const double pred = yn_[d] + dt * vn_[d] + 0.5 * dt * dt * an_[d];
-      const double delta = target_x_[e][d - node_index_[e]] - pred;
+      const double delta = target_x_[e][d - node_index_[e]] - predicted(d);
       y_ += X_.col(c) * delta;
     }
   }
   for (int e = 0; e < 2; ++e)
     if (driven_[e]) y_.segment<3>(node_index_[e]) = target_x_[e];
-  if (attach_) attach_predict();
+  if (attach_) attach_predict(kinematic);
 }
 
 void LineDynamics::update_kinematics() {
@@ -289,8 +289,9 @@ void LineDynamics::refresh_tangent() {
 
 void LineDynamics::trial() {
   ++count_.trials;
+  const bool first = fresh_;
   if (fresh_) {
-    predict();
+    predict(true);
     update_waves();
     fresh_ = false;
   } else {
@@ -309,8 +310,32 @@ void LineDynamics::trial() {
     if (attach_) attach_retarget();
   }
   last_iterations_ = 0;
+  double nrm = 0.0;
+  bool converged = newton(nrm);
+  if (!converged && first) {
+    // Fallback: the kinematic predictor y_n + dt v_n + dt²/2 a_n can start outside Newton's basin
+    // when the trapezoidal rule carries an undamped step-to-step oscillation of the nodes (a riser
+    // top on a stiff stroke stop). Start the step again from the committed shape, moved by the
+    // linear response to the targets with the tangent at that shape (one extra factorisation).
+    ++count_.restarts;
+    y_ = yn_;
+    update_kinematics();
+    assemble(true);
+    factor_and_condense();
+    predict(false);
+    converged = newton(nrm);
+  }
+  total_iterations_ += last_iterations_;
+  if (!converged)
+    throw NumericalError("line '" + model_.name + "': dynamic Newton did not converge at t = " +
+                         std::to_string(t_ + opt_.dt) + " s (scaled residual " + std::to_string(nrm) + " after " +
+                         std::to_string(last_iterations_) + " iterations" + (first ? ", also restarted from the committed shape" : "") +
+                         "; try a smaller --dt)");
+}
+
+bool LineDynamics::newton(double& nrm) {
   bool refactor = !opt_.reuse_tangent || !factored_ || factor_age_ >= opt_.reuse_max_steps;
-  double nrm = 0.0, prev = 0.0;
+  double prev = 0.0;
   for (int it = 0;; ++it) {
     update_kinematics();
     // Residual first (options.residual_first): most iterates of a trial already converge (the
@@ -319,9 +344,9 @@ void LineDynamics::trial() {
     const bool probe = refactor && opt_.residual_first && it >= opt_.min_iterations;
     assemble(refactor && !probe);
     nrm = sys_.scaled_norm(R_);
-    if (!std::isfinite(nrm)) break;
-    if (nrm < opt_.tolerance && it >= opt_.min_iterations) break;
-    if (it >= opt_.max_iterations) break;
+    if (!std::isfinite(nrm)) return false;
+    if (nrm < opt_.tolerance && it >= opt_.min_iterations) return true;
+    if (it >= opt_.max_iterations) return false;
     if (probe) assemble(true);
     if (!refactor && it > 0 && nrm > opt_.reuse_rate * prev) {
       // The kept tangent no longer contracts fast enough: a fresh one at this iterate.
@@ -339,11 +364,6 @@ void LineDynamics::trial() {
     prev = nrm;
     ++last_iterations_;
   }
-  total_iterations_ += last_iterations_;
-  if (!(nrm < opt_.tolerance))
-    throw NumericalError("line '" + model_.name + "': dynamic Newton did not converge at t = " +
-                         std::to_string(t_ + opt_.dt) + " s (scaled residual " + std::to_string(nrm) + " after " +
-                         std::to_string(last_iterations_) + " iterations; try a smaller --dt)");
 }
 
 void LineDynamics::commit() {

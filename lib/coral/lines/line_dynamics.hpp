@@ -207,9 +207,10 @@ class LineDynamics {
   int total_iterations() const { return total_iterations_; }
   int factorisations() const { return factorisations_; }
   /// Work counters since construction (not part of the checkpoint): trial() calls, residual
-  /// assemblies (with and without tangent), tangent assemblies, band solves (profiling, benches).
+  /// assemblies (with and without tangent), tangent assemblies, band solves (profiling, benches),
+  /// steps restarted from the committed shape after the predictor's Newton failed (trial()).
   struct WorkCounters {
-    long trials = 0, assemblies = 0, tangents = 0, solves = 0;
+    long trials = 0, assemblies = 0, tangents = 0, solves = 0, restarts = 0;
   };
   const WorkCounters& work_counters() const { return count_; }
   const LineModel& model() const { return model_; }
@@ -218,7 +219,12 @@ class LineDynamics {
   Vec3 morison_load_at(double s) const;
 
  private:
-  void predict();
+  /// First iterate of a step: kinematic y_n + dt v_n + dt²/2 a_n (λ extrapolated), or the committed
+  /// shape y_n (kinematic false: the fallback of trial()), corrected linearly for the targets.
+  void predict(bool kinematic);
+  /// Newton iterations from the current y_ (counted in last_iterations_); true when converged.
+  /// nrm: the last scaled residual.
+  bool newton(double& nrm);
   void update_kinematics();
   void assemble(bool tangent);
   void factor_and_condense();
@@ -263,7 +269,7 @@ class LineDynamics {
   mutable bool condensed_ = false;              ///< X_, S_ belong to the current factorisation
   mutable VecX work_;
   Vec3 react_[2], react_n_[2];                  ///< trial / committed end reactions (R rows) [N]
-  void attach_predict();            ///< attachment nodes: predictor and targets (line_dynamics_attach.cpp)
+  void attach_predict(bool kinematic);  ///< attachment nodes: predictor and targets (line_dynamics_attach.cpp)
   void attach_retarget();
   void attach_react();
   void attach_capture();

@@ -72,14 +72,14 @@ void LineDynamics::set_node_target(int k, const Vec3& position) { attach_->targe
 
 Vec3 LineDynamics::trial_node_force(int k) const { return -attach_->react[static_cast<size_t>(k)]; }
 
-void LineDynamics::attach_predict() {
+void LineDynamics::attach_predict(bool kinematic) {
   AttachData& a = *attach_;
   const double dt = opt_.dt;
   if (opt_.end_predictor && factored_) {
     if (!condensed_) condense();
     for (size_t c = 0; c < a.dof.size(); ++c) {
       const int d = a.dof[c];
-      const double pred = yn_[d] + dt * vn_[d] + 0.5 * dt * dt * an_[d];
+      const double pred = kinematic ? yn_[d] + dt * vn_[d] + 0.5 * dt * dt * an_[d] : yn_[d];
       const double delta = a.target[c / 3][static_cast<int>(c % 3)] - pred;
       if (delta != 0.0) y_ += a.X.col(static_cast<Eigen::Index>(c)) * delta;
     }
