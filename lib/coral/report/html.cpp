@@ -79,7 +79,8 @@ const char* kStyle =
     "font-variant-numeric:tabular-nums}tr.failed td{background:#fdd}tr.missing td,tr.changed td{background:#ffe}"
     "figure{margin:1em 0 2em 0}figure img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.9em;color:#444}"
     ".warn{background:#fff3cd;border:1px solid #e0c060;padding:.6em 1em}.ok{color:#070}"
-    "code{font-size:.88em}";
+    "code{font-size:.88em}"
+    ".table-scroll{overflow-x:auto;max-width:100%}@media print{.table-scroll{overflow:visible}}";
 
 /// Marks images that failed to load (class "broken", body data-broken-images = count);
 /// headless checks read the attribute from the dumped DOM.
@@ -117,7 +118,9 @@ std::string report_html(const Study& study, const std::vector<VariantRecord>& re
   h << "<h2>Tables</h2>\n";
   for (const auto& t : tables) {
     h << "<h3 id=\"table-" << html_escape(t.spec->name) << "\">" << html_escape(t.spec->title) << "</h3>\n";
-    h << "<table class=\"study-table\" data-table=\"" << html_escape(t.spec->name) << "\">\n<tr><th>Variant</th>";
+    // wide tables (the tensioner storm table has 26 columns) scroll inside the page instead of overflowing it
+    h << "<div class=\"table-scroll\">\n<table class=\"study-table\" data-table=\"" << html_escape(t.spec->name)
+      << "\">\n<tr><th>Variant</th>";
     if (!t.spec->reference.empty()) h << "<th>Reference</th>";
     for (const auto& c : t.columns) h << "<th>" << html_escape(c.header) << "</th>";
     h << "</tr>\n";
@@ -127,7 +130,7 @@ std::string report_html(const Study& study, const std::vector<VariantRecord>& re
       for (const auto& c : r.cells) h << "<td class=\"num\">" << html_escape(c.text) << "</td>";
       h << "</tr>\n";
     }
-    h << "</table>\n<p><a href=\"tables/" << html_escape(t.spec->name) << ".csv\">tables/" << html_escape(t.spec->name)
+    h << "</table>\n</div>\n<p><a href=\"tables/" << html_escape(t.spec->name) << ".csv\">tables/" << html_escape(t.spec->name)
       << ".csv</a></p>\n";
   }
   h << "<h2>Figures</h2>\n";
