@@ -140,9 +140,12 @@ void LineDynamics::update_waves() {
   waves_->kinematics_batch(wave_points_, t1, uw_, duw_, wave_cache_.get());
 }
 
-void LineDynamics::predict(bool kinematic) {
+double LineDynamics::predicted(int i, bool kinematic) const {
   const double dt = opt_.dt;
-  auto predicted = [&](int i) { return kinematic ? yn_[i] + dt * vn_[i] + 0.5 * dt * dt * an_[i] : yn_[i]; };
+  return kinematic ? yn_[i] + dt * vn_[i] + 0.5 * dt * dt * an_[i] : yn_[i];
+}
+
+void LineDynamics::predict(bool kinematic) {
   for (int i = 0; i < n_; ++i) {
     const size_t u = static_cast<size_t>(i);
     if (fixed_[u])
@@ -150,7 +153,7 @@ void LineDynamics::predict(bool kinematic) {
     else if (is_lambda_[u])
       y_[i] = kinematic && opt_.lambda_extrapolation ? 2.0 * yn_[i] - yp_[i] : yn_[i];  // linear in time
     else
-      y_[i] = predicted(i);
+      y_[i] = predicted(i, kinematic);
   }
   if (opt_.end_predictor && factored_ && ndof_ > 0) {
     if (!condensed_) condense();
@@ -158,7 +161,7 @@ void LineDynamics::predict(bool kinematic) {
     for (int c = 0; c < ndof_; ++c) {
       const int d = dof_[c];
       const int e = d >= node_index_[1] && driven_[1] ? 1 : 0;
-      const double delta = target_x_[e][d - node_index_[e]] - predicted(d);
+      const double delta = target_x_[e][d - node_index_[e]] - predicted(d, kinematic);
       y_ += X_.col(c) * delta;
     }
   }
@@ -319,9 +322,7 @@ void LineDynamics::trial() {
     // linear response to the targets with the tangent at that shape (one extra factorisation).
     ++count_.restarts;
     y_ = yn_;
-    update_kinematics();
-    assemble(true);
-    factor_and_condense();
+    refresh_tangent();
     predict(false);
     converged = newton(nrm);
   }

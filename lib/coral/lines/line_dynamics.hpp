@@ -222,6 +222,9 @@ class LineDynamics {
   /// First iterate of a step: kinematic y_n + dt v_n + dt²/2 a_n (λ extrapolated), or the committed
   /// shape y_n (kinematic false: the fallback of trial()), corrected linearly for the targets.
   void predict(bool kinematic);
+  /// Predicted value of unknown i (position or tangent component): kinematic y_n + dt v_n + dt²/2 a_n,
+  /// or y_n; shared by the driven ends and the attachment nodes.
+  double predicted(int i, bool kinematic) const;
   /// Newton iterations from the current y_ (counted in last_iterations_); true when converged.
   /// nrm: the last scaled residual.
   bool newton(double& nrm);

@@ -74,13 +74,10 @@ Vec3 LineDynamics::trial_node_force(int k) const { return -attach_->react[static
 
 void LineDynamics::attach_predict(bool kinematic) {
   AttachData& a = *attach_;
-  const double dt = opt_.dt;
   if (opt_.end_predictor && factored_) {
     if (!condensed_) condense();
     for (size_t c = 0; c < a.dof.size(); ++c) {
-      const int d = a.dof[c];
-      const double pred = kinematic ? yn_[d] + dt * vn_[d] + 0.5 * dt * dt * an_[d] : yn_[d];
-      const double delta = a.target[c / 3][static_cast<int>(c % 3)] - pred;
+      const double delta = a.target[c / 3][static_cast<int>(c % 3)] - predicted(a.dof[c], kinematic);
       if (delta != 0.0) y_ += a.X.col(static_cast<Eigen::Index>(c)) * delta;
     }
   }
