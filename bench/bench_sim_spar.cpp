@@ -150,9 +150,10 @@ struct RunOptions {
   std::vector<std::string> set;    ///< extra case overrides (--set key=value)
 };
 
-/// Sampled channels of one run (every step): surge [m], heave [m], pitch [deg], fairlead tension [N].
+/// Sampled channels of one run (every step): surge, sway, heave [m], roll, pitch, yaw [deg], fairlead
+/// tension [N]. Sway, roll and yaw show the antisymmetric mode of a head sea (round-off if stable).
 struct Series {
-  std::vector<double> t, surge, heave, pitch, tension, riser;  ///< riser: riser_1 top tension [N]
+  std::vector<double> t, surge, sway, heave, roll, pitch, yaw, tension, riser;  ///< riser: riser_1 top tension [N]
   std::string error;  ///< the failure of a run that stopped early (empty: completed)
 };
 
@@ -261,7 +262,8 @@ Series run(const RunOptions& ro) {
   std::vector<double> row(s.channels().size());
   Series out;
   const auto nsteps = static_cast<size_t>(std::llround(ro.duration / ro.dt)) + 1;
-  for (auto* v : {&out.t, &out.surge, &out.heave, &out.pitch, &out.tension, &out.riser}) v->reserve(nsteps);
+  for (auto* v : {&out.t, &out.surge, &out.sway, &out.heave, &out.roll, &out.pitch, &out.yaw, &out.tension, &out.riser})
+    v->reserve(nsteps);
   double max_surge = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu();
@@ -272,8 +274,11 @@ Series run(const RunOptions& ro) {
     sim.channel_values(row.data());
     out.t.push_back(sim.time());
     out.surge.push_back(d[0]);
+    out.sway.push_back(d[1]);
     out.heave.push_back(d[2]);
+    out.roll.push_back(d[3] / kDegToRad);
     out.pitch.push_back(d[4] / kDegToRad);
+    out.yaw.push_back(d[5] / kDegToRad);
     out.tension.push_back(tension >= 0 ? row[static_cast<size_t>(tension)] : 0.0);
     out.riser.push_back(riser_t >= 0 ? row[static_cast<size_t>(riser_t)] : 0.0);
   });
@@ -312,8 +317,10 @@ Series run(const RunOptions& ro) {
                 per * static_cast<double>(w.trials), per * static_cast<double>(it), per * static_cast<double>(w.assemblies),
                 per * static_cast<double>(w.tangents), per * static_cast<double>(fac), per * static_cast<double>(w.solves));
   }
-  std::printf("  max |surge| %.3f m, final offset (%.3f, %.3f, %.3f) m\n", max_surge, s.body(0).displacement[0],
-              s.body(0).displacement[1], s.body(0).displacement[2]);
+  double max_sway = 0.0, max_yaw = 0.0;
+  for (size_t k = 0; k < out.t.size(); ++k) max_sway = std::max(max_sway, std::abs(out.sway[k])), max_yaw = std::max(max_yaw, std::abs(out.yaw[k]));
+  std::printf("  max |surge| %.3f m, max |sway| %.3g m, max |yaw| %.3g deg, final offset (%.3f, %.3f, %.3f) m\n", max_surge,
+              max_sway, max_yaw, s.body(0).displacement[0], s.body(0).displacement[1], s.body(0).displacement[2]);
   return out;
 }
 
@@ -369,10 +376,10 @@ int main(int argc, char** argv) {
   const Series a = run(ro);
   if (!series.empty()) {
     std::ofstream f(series);
-    f << "time,surge_m,heave_m,pitch_deg,tension_N,riser_1_tension_N\n";
+    f << "time,surge_m,sway_m,heave_m,roll_deg,pitch_deg,yaw_deg,tension_N,riser_1_tension_N\n";
     for (size_t k = 0; k < a.t.size(); ++k)
-      f << a.t[k] << ',' << a.surge[k] << ',' << a.heave[k] << ',' << a.pitch[k] << ',' << a.tension[k] << ','
-        << a.riser[k] << '\n';
+      f << a.t[k] << ',' << a.surge[k] << ',' << a.sway[k] << ',' << a.heave[k] << ',' << a.roll[k] << ',' << a.pitch[k]
+        << ',' << a.yaw[k] << ',' << a.tension[k] << ',' << a.riser[k] << '\n';
   }
   if (!a.error.empty()) return 2;
   if (!accuracy) return 0;

@@ -16,10 +16,13 @@ void LinearMatrixLoad::add(const SystemState& state, Eigen::Ref<VecX> force, Loa
   const Vec6 v = s.generalised_velocity();
   const Vec6 av = v.cwiseAbs();
   const Vec6 q = av.cwiseProduct(v);
-  force.segment<6>(6 * body_) -= k_ * s.displacement + b_ * v + b2_ * q;
+  // the stiffness force −K ξ is a generalised force conjugate to ξ (conservative for symmetric K);
+  // the damping acts on the velocities (ẋ, ω) directly
+  force.segment<6>(6 * body_) -= b_ * v + b2_ * q;
+  add_generalised_force(force, body_, s.displacement, -k_ * s.displacement, jac);
   if (jac) {
     const int o = 6 * body_;
-    jac->stiffness.block<6, 6>(o, o) += k_ * displacement_tangent(s.displacement);
+    jac->stiffness.block<6, 6>(o, o) += generalised_stiffness(s.displacement, k_, s.displacement);
     jac->damping.block<6, 6>(o, o) += b_ + b2_ * (2.0 * av).asDiagonal();
   }
 }
@@ -58,14 +61,18 @@ HydrostaticLoad::HydrostaticLoad(std::string name, VecX rest_force, MatX stiffne
 }
 
 void HydrostaticLoad::add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jac) const {
-  force += f0_;
-  for (int i : active_)
+  // q_i = F₀_i − Σ_j C_ij ξ_j, a generalised force conjugate to ξ_i (load_common.hpp
+  // add_generalised_force): the restoring moment then derives from ½ ξᵀCξ at any rotation
+  for (int i : active_) {
+    const Vec6& xi_i = state.bodies[static_cast<size_t>(i)].displacement;
+    Vec6 q = f0_.segment<6>(6 * i);
     for (int j : active_) {
-      const Vec6& xi = state.bodies[static_cast<size_t>(j)].displacement;
-      force.segment<6>(6 * i).noalias() -= c_.block<6, 6>(6 * i, 6 * j) * xi;
-      if (jac)
-        jac->stiffness.block<6, 6>(6 * i, 6 * j) += c_.block<6, 6>(6 * i, 6 * j) * displacement_tangent(xi);
+      const Vec6& xi_j = state.bodies[static_cast<size_t>(j)].displacement;
+      q.noalias() -= c_.block<6, 6>(6 * i, 6 * j) * xi_j;
+      if (jac) jac->stiffness.block<6, 6>(6 * i, 6 * j) += generalised_stiffness(xi_i, c_.block<6, 6>(6 * i, 6 * j), xi_j);
     }
+    add_generalised_force(force, i, xi_i, q, jac);
+  }
 }
 
 }  // namespace coral::sim

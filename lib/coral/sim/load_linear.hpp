@@ -3,8 +3,10 @@
 /// or ramped external force, and the linear hydrostatics of WAMIT / member hulls.
 ///
 /// All act on the small-motion displacement ξ = (x − x₀, θ) (BodyState::displacement, θ the
-/// rotation vector of R R₀ᵀ) and the generalised velocity v = (ẋ, ω), inertial axes. Tangents are
-/// exact: ∂ξ/∂δq = diag(I, J_l⁻¹(θ)) (load_common.hpp).
+/// rotation vector of R R₀ᵀ) and the generalised velocity v = (ẋ, ω), inertial axes. Forces that
+/// are functions of ξ (−K ξ, F₀ − C_h ξ) are generalised forces conjugate to ξ: their moments reach
+/// the body as J_l⁻ᵀ(θ) q_θ (load_common.hpp add_generalised_force), which keeps them conservative
+/// at large rotation. Tangents are exact: ∂ξ/∂δq = diag(I, J_l⁻¹(θ)) plus the map's own derivative.
 #include <string>
 #include <vector>
 
@@ -14,7 +16,8 @@
 namespace coral::sim {
 
 /// Extra matrices of one body (case keys linear_stiffness, linear_damping, quadratic_damping):
-///   F = −K ξ − B v − B2 (|v| ∘ v),   i.e. F_i = −Σ_j B2_ij |v_j| v_j   [N, N m].
+///   F = −K ξ − B v − B2 (|v| ∘ v),   i.e. F_i = −Σ_j B2_ij |v_j| v_j   [N, N m],
+/// −K ξ mapped as a generalised force (above), the damping terms acting on v directly.
 /// K and B are about the reference point in inertial axes (the builder rotates the case's
 /// body-axis matrices with the rest orientation, as coral-rao does); B2 acts on v as given.
 class LinearMatrixLoad final : public Load {
@@ -55,7 +58,7 @@ class ExternalForceLoad final : public Load {
   ExternalForce f_;
 };
 
-/// Linear hydrostatics of all bodies: F = F₀ − C_h ξ (6N), with
+/// Linear hydrostatics of all bodies: generalised force q = F₀ − C_h ξ (6N, mapped as above), with
 ///  - F₀ the buoyancy at rest (force ρ g ∇ up through the centre of buoyancy; generalised about
 ///    each reference point),
 ///  - C_h the 6N×6N restoring matrix WITHOUT the weight of the bodies (the rigid bodies apply

@@ -36,6 +36,7 @@ WaveExcitationLoad::WaveExcitationLoad(std::string name, const env::WaveComponen
   for (Eigen::Index d = 0; d < coefficient.rows(); ++d)
     if (coefficient.row(d).cwiseAbs().maxCoeff() > 0) dofs_.push_back(static_cast<int>(d));
   coef_.resize(static_cast<Eigen::Index>(dofs_.size()), coefficient.cols());
+  value_.setZero(static_cast<Eigen::Index>(dofs_.size()));
   for (size_t k = 0; k < dofs_.size(); ++k) coef_.row(static_cast<Eigen::Index>(k)) = coefficient.row(dofs_[k]);
   if (mode_ == Mode::kPrecomputed && !components.empty()) {
     if (!(dt > 0) || !(duration > 0)) throw std::invalid_argument("WaveExcitationLoad: dt and duration must be > 0");
@@ -59,34 +60,29 @@ WaveExcitationLoad::WaveExcitationLoad(std::string name, const env::WaveComponen
   }
 }
 
-void WaveExcitationLoad::force_at(double t, Eigen::Ref<VecX> force) const {
+void WaveExcitationLoad::values_at(double t, double r) const {
   if (mode_ == Mode::kPrecomputed) {
-    for (size_t k = 0; k < dofs_.size(); ++k) force[dofs_[k]] += series_.at(k, t);
+    for (size_t k = 0; k < dofs_.size(); ++k) value_[static_cast<Eigen::Index>(k)] = r * series_.at(k, t);
     return;
   }
+  value_.setZero();
   for (size_t n = 0; n < omega_.size(); ++n) {
-    const Complex e(std::cos(omega_[n] * t), std::sin(omega_[n] * t));
+    const Complex e(r * std::cos(omega_[n] * t), r * std::sin(omega_[n] * t));
     for (size_t k = 0; k < dofs_.size(); ++k)
-      force[dofs_[k]] += (coef_(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(n)) * e).real();
+      value_[static_cast<Eigen::Index>(k)] += (coef_(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(n)) * e).real();
   }
 }
 
-void WaveExcitationLoad::add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian*) const {
+void WaveExcitationLoad::force_at(double t, Eigen::Ref<VecX> force) const {
+  values_at(t, 1.0);
+  for (size_t k = 0; k < dofs_.size(); ++k) force[dofs_[k]] += value_[static_cast<Eigen::Index>(k)];
+}
+
+void WaveExcitationLoad::add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jac) const {
   const double r = load_ramp(state.time, ramp_);
   if (r == 0.0 || dofs_.empty()) return;
-  if (r == 1.0) {
-    force_at(state.time, force);
-    return;
-  }
-  if (mode_ == Mode::kPrecomputed) {
-    for (size_t k = 0; k < dofs_.size(); ++k) force[dofs_[k]] += r * series_.at(k, state.time);
-    return;
-  }
-  for (size_t n = 0; n < omega_.size(); ++n) {
-    const Complex e(r * std::cos(omega_[n] * state.time), r * std::sin(omega_[n] * state.time));
-    for (size_t k = 0; k < dofs_.size(); ++k)
-      force[dofs_[k]] += (coef_(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(n)) * e).real();
-  }
+  values_at(state.time, r);
+  add_dof_forces(state, dofs_, value_, force, jac);
 }
 
 SecondOrderLoad::SecondOrderLoad(std::string name, const hydro::SecondOrderRecord& rec, std::vector<int> dofs,
@@ -103,12 +99,14 @@ SecondOrderLoad::SecondOrderLoad(std::string name, const hydro::SecondOrderRecor
     if (!rec.difference.empty()) series_.values.col(static_cast<Eigen::Index>(k)) += rec.difference[k];
     if (!rec.sum.empty()) series_.values.col(static_cast<Eigen::Index>(k)) += rec.sum[k];
   }
+  value_.setZero(static_cast<Eigen::Index>(rec.dofs.size()));
 }
 
-void SecondOrderLoad::add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian*) const {
+void SecondOrderLoad::add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jac) const {
   const double r = load_ramp(state.time, ramp_);
   if (r == 0.0) return;
-  for (size_t k = 0; k < series_.dofs.size(); ++k) force[series_.dofs[k]] += r * series_.at(k, state.time);
+  for (size_t k = 0; k < series_.dofs.size(); ++k) value_[static_cast<Eigen::Index>(k)] = r * series_.at(k, state.time);
+  add_dof_forces(state, series_.dofs, value_, force, jac);
 }
 
 }  // namespace coral::sim

@@ -3,7 +3,10 @@
 /// X(ω, β) for the components of the case's sea, and the second-order difference/sum force of
 /// coral-qtf's synthesis. Both are evaluated at the bodies' mean (rest) positions — the linear
 /// (first-order) and the second-order diffraction theories both define them there — and ramped
-/// with load_ramp(t, T_r). No state dependence, so their tangents are zero.
+/// with load_ramp(t, T_r). They are generalised forces conjugate to the bodies' displacement ξ:
+/// the moments reach the bodies as J_l⁻ᵀ(θ) q_θ (load_common.hpp add_generalised_force), so that
+/// the mean drift moment of a pitched, yawing hull does no work over a closed cycle; the only
+/// state dependence (and tangent) is that map's.
 ///
 /// First order: F(t) = r(t) Re Σ_n c_n e^{iω_n t}, c_n = A_n X(ω_n, β_n) (A_n = a_n e^{iφ_n}, the
 /// complex amplitude of component n at the inertial origin, env::WaveComponents; X per unit
@@ -43,10 +46,13 @@ class WaveExcitationLoad final : public Load {
   void add(const SystemState& state, Eigen::Ref<VecX> force, LoadJacobian* jacobian) const override;
   Mode mode() const { return mode_; }
   bool uses_fft() const { return fft_; }
-  /// Force without ramp at t (all system DOFs), for tests.
+  /// Generalised force without ramp at t (all system DOFs, as at rest), for tests.
   void force_at(double t, Eigen::Ref<VecX> force) const;
 
  private:
+  /// r × the force of each DOF in dofs_ at t, into value_.
+  void values_at(double t, double r) const;
+
   std::string name_;
   Mode mode_;
   double ramp_;
@@ -55,6 +61,7 @@ class WaveExcitationLoad final : public Load {
   std::vector<double> omega_;
   CMatX coef_;                    ///< dofs_ x components
   ForceSeries series_;
+  mutable VecX value_;            ///< work space of add() (one value per DOF of dofs_)
 };
 
 /// Second-order force from a synthesised record (hydro::QtfSynthesis): difference (mean + slow
@@ -71,6 +78,7 @@ class SecondOrderLoad final : public Load {
   std::string name_;
   double ramp_;
   ForceSeries series_;
+  mutable VecX value_;            ///< work space of add() (one value per record DOF)
 };
 
 }  // namespace coral::sim
