@@ -60,6 +60,25 @@ void plot_group(io::OutputSet& out, const SimRecord& rec, const std::string& tit
   report::write_panel(p, out.reserve(stem + ".png"), out.reserve(stem + ".svg"));
 }
 
+/// Per coupled element with a solver of its own: the work of its dynamic trials (sim::SolverWork).
+io::Json solver_work_json(const sim::Simulator& s) {
+  io::Json a = io::Json::array();
+  for (size_t i = 0; i < s.coupling_count(); ++i) {
+    const sim::SolverWork w = s.coupling(i).solver_work();
+    if (w.calls == 0 && w.trials == 0) continue;
+    io::Json o = io::Json::object();
+    o["name"] = s.coupling(i).name();
+    o["calls"] = static_cast<double>(w.calls);
+    o["trials"] = static_cast<double>(w.trials);
+    o["residual_assemblies"] = static_cast<double>(w.assemblies);
+    o["tangent_assemblies"] = static_cast<double>(w.tangents);
+    o["restarts"] = static_cast<double>(w.restarts);
+    o["regime_switches"] = static_cast<double>(w.regime_switches);
+    a.push_back(o);
+  }
+  return a;
+}
+
 }  // namespace
 
 void write_sim_report(io::OutputSet& out, const io::Case& c, const SimModel& model, const SimRecord& rec,
@@ -89,6 +108,14 @@ void write_sim_report(io::OutputSet& out, const io::Case& c, const SimModel& mod
   run["wall_time_s"] = info.wall_time;
   run["stepping_wall_time_s"] = info.run_wall_time;
   run["real_time_factor"] = info.run_wall_time > 0 ? info.simulated / info.run_wall_time : 0.0;
+  sim::SolverWork total;
+  for (size_t i = 0; i < s.coupling_count(); ++i) {
+    const sim::SolverWork w = s.coupling(i).solver_work();
+    total.trials += w.trials;
+    total.restarts += w.restarts;
+  }
+  run["line_trials"] = static_cast<double>(total.trials);
+  run["line_restarts"] = static_cast<double>(total.restarts);
   j["run"] = run;
   io::Json bodies = io::Json::array();
   for (size_t i = 0; i < s.body_count(); ++i) {
@@ -105,6 +132,7 @@ void write_sim_report(io::OutputSet& out, const io::Case& c, const SimModel& mod
   io::Json lines = io::Json::array();
   for (size_t i = 0; i < s.coupling_count(); ++i) lines.push_back(io::Json(s.coupling(i).name()));
   j["lines"] = lines;
+  j["line_solver"] = solver_work_json(s);
   io::Json ch = io::Json::array();
   for (const post::ChannelStatistics& r : stats) {
     io::Json o = io::Json::object();

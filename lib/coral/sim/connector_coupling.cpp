@@ -1,5 +1,6 @@
 /// ConnectorLineCoupling: a line with tensioners / keel guides on its nodes (connector_coupling.hpp).
 #include "coral/sim/connector_coupling.hpp"
+#include "coral/sim/line_coupling.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,12 @@ using End = lines::LineDynamics::End;
 using Idx = Eigen::Index;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 constexpr double kNearConverged = 1e-6;  ///< [m] body-point change below which the nodes are iterated
+/// [m] body-point change below which the connectors' regimes are checked: in practice from the second
+/// trial of a step on (the first Newton correction is 1e-5–1e-4 m in a storm, and the iterate after it
+/// is within ~1e-8 m of the converged state), so that a stick ↔ slip switch is found while the body
+/// Newton is still converging instead of after it (one body iteration less per switch); not on a
+/// trial after a correction above 1 mm, whose state may still be far from the converged one
+constexpr double kRegimeCheck = 1e-3;
 constexpr double kStateTag = 4.2e7 + 4;  ///< marks a ConnectorLineCoupling checkpoint block (format 3: node history)
 }  // namespace
 
@@ -260,6 +267,7 @@ void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool
 
 void ConnectorLineCoupling::trial(double t, std::span<const Vec3> x, bool statics) {
   t_last_ = t;
+  if (!statics) ++calls_;
   if (statics)
     for (Conn& c : conn_) c.spec.connector->set_static(true);
   double dxmax = std::numeric_limits<double>::infinity();
@@ -295,7 +303,7 @@ void ConnectorLineCoupling::trial(double t, std::span<const Vec3> x, bool static
     if (!near || it >= copt_.max_node_iterations || dz_.cwiseAbs().maxCoeff() < copt_.node_tolerance) break;
     for (size_t u = 0; u < nodes_.size(); ++u) z_[u] += dz_.segment<3>(3 * static_cast<Idx>(u));
   }
-  if (near && !statics) {
+  if (!statics && dxmax < kRegimeCheck) {
     bool switched = false;
     for (Conn& c : conn_) {
       connect::NodeState a, b;
@@ -406,6 +414,8 @@ void ConnectorLineCoupling::restore_state(std::span<const double>& in) {
   fresh_ = true;
   have_lin_ = false;
 }
+
+SolverWork ConnectorLineCoupling::solver_work() const { return solver_work_of(*line_, calls_, regime_switches_); }
 
 std::vector<Channel> ConnectorLineCoupling::channels() const {
   std::vector<Channel> c{{model_.name + ".tension_a", "N"}, {model_.name + ".tension_b", "N"}};

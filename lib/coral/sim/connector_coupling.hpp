@@ -87,6 +87,7 @@ class ConnectorLineCoupling final : public PointCoupling {
   void restore_state(std::span<const double>& in) override;
   std::vector<Channel> channels() const override;
   void channel_values(double* out) const override;
+  SolverWork solver_work() const override;
 
   void set_wave_field(std::shared_ptr<const lines::WaveField> waves);
   const lines::LineDynamics& dynamics() const { return *line_; }
@@ -152,7 +153,7 @@ class ConnectorLineCoupling final : public PointCoupling {
   MatX azz_, azx_, kxx_, kxz_, y_;
   Eigen::PartialPivLU<MatX> lu_;
   bool have_lin_ = false;
-  long line_trials_ = 0, regime_switches_ = 0;
+  long line_trials_ = 0, regime_switches_ = 0, calls_ = 0;  ///< calls_: dynamic trial() calls
   std::vector<double> values_;        ///< channel values at the last commit
 };
 

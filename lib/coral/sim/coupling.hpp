@@ -29,6 +29,16 @@ struct Attachment {
   Vec3 point = Vec3::Zero();
 };
 
+/// Work of an element's own solver since its dynamics started or was restored (performance
+/// counters, not part of the checkpoint). calls: trial() calls of the body Newton; trials: solves of
+/// the element's own unknowns (more than calls when the element iterates internally, e.g. connector
+/// nodes); assemblies: residual assemblies (≈ its Newton iterations); tangents: tangent assemblies
+/// and factorisations; restarts: steps started again after a failed Newton; regime_switches:
+/// re-solves after a connector changed regime within a step (stick ↔ slip).
+struct SolverWork {
+  long calls = 0, trials = 0, assemblies = 0, tangents = 0, restarts = 0, regime_switches = 0;
+};
+
 class PointCoupling {
  public:
   virtual ~PointCoupling() = default;
@@ -52,6 +62,8 @@ class PointCoupling {
   /// Output channels and their values at the last commit.
   virtual std::vector<Channel> channels() const { return {}; }
   virtual void channel_values(double* /*out*/) const {}
+  /// Solver work of the dynamic trials (zero for elements without a solver of their own).
+  virtual SolverWork solver_work() const { return {}; }
 };
 
 }  // namespace coral::sim

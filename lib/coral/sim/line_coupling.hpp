@@ -33,6 +33,12 @@ class RampedWaveField final : public lines::WaveField {
   double ramp_ = 0.0;
 };
 
+/// SolverWork of a line's dynamics, with `calls` trial() calls of the body Newton.
+inline SolverWork solver_work_of(const lines::LineDynamics& line, long calls, long regime_switches = 0) {
+  const lines::LineDynamics::WorkCounters& w = line.work_counters();
+  return {calls, w.trials, w.assemblies, w.tangents, w.restarts, regime_switches};
+}
+
 class LineCoupling final : public PointCoupling {
  public:
   /// `model`: the built line with its ends at their start positions (body ends pinned or clamped at
@@ -54,6 +60,7 @@ class LineCoupling final : public PointCoupling {
   void restore_state(std::span<const double>& in) override;
   std::vector<Channel> channels() const override;
   void channel_values(double* out) const override;
+  SolverWork solver_work() const override { return solver_work_of(*line_, line_->work_counters().trials); }
 
   /// Waves seen by the line (kept alive by the caller or shared here).
   void set_wave_field(std::shared_ptr<const lines::WaveField> waves);
