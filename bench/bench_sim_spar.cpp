@@ -12,11 +12,11 @@
 // The case: WAMIT-type hull (convolution radiation, first-order excitation, Newman second-
 // order slow drift), wind (API spectrum on the topsides area), current (on the hull's drag members
 // and, since this change, on the lines), 9 mooring lines + 8 risers of ~20 elements.
-// 3-hour 100-year storm (doc/performance.md, "The 3-hour WAMIT-hull storm"): with --tensioner-risers
-// the Morison hull completes at dt 0.2 s; the WAMIT hull's antisymmetric sway-yaw-roll mode grows
-// from round-off under the storm (the same growth per window at dt 0.1 and 0.2 s) until the spar
-// spins at ~6,200 s; with a yaw damping of 1.1e8 N m s/rad (--set bodies[0].linear_damping=...,
-// about 5 % of critical, an assumption) the 3 hours complete.
+// 3-hour 100-year storm (doc/performance.md, "The 3-hour WAMIT-hull storm completes"): with
+// --tensioner-risers both hulls complete at dt 0.2 s with sway and yaw at round-off. (Before the
+// small-motion loads' moments were mapped as generalised forces, load_common.hpp
+// add_generalised_force, the WAMIT hull's antisymmetric sway-roll-yaw mode grew from round-off
+// until the spar spun at ~6,300-6,800 s.)
 // Prints the build time, the wall and thread-CPU (CLOCK_THREAD_CPUTIME_ID) time of the time loop
 // and their real-time factors, Newton iterations per step, and the motions; --accuracy repeats the
 // run at dt/2 and prints the max / RMS difference of surge, heave, pitch and the fairlead tension of
