@@ -101,13 +101,17 @@ void RelativeFrame::assemble(const RelativeState& s, const Vec6& g, const Mat6& 
   R.block<3, 3>(0, 3) = -skew(FB);
   R.block<3, 3>(3, 3) = -skew(MB);
 
-  const M12x6 TS = T * Sig;
-  load.stiffness.noalias() = TS * (Kl * G + Cl * H);
-  load.stiffness.noalias() -= T * R;
+  // fixed small sizes: coefficient-based products (Eigen otherwise picks its blocked GEMM kernel
+  // for these, whose packing cost ~1 % of a coupled spar run)
+  const M12x6 TS = T.lazyProduct(Sig);
+  const M6x12 KG = Kl.lazyProduct(G) + Cl.lazyProduct(H);
+  load.stiffness.noalias() = TS.lazyProduct(KG);
+  load.stiffness.noalias() -= T.lazyProduct(R);
   const Mat3 sF = skew(FB);
   load.stiffness.block<3, 3>(3, 0) += sF;
   load.stiffness.block<3, 3>(3, 6) -= sF;
-  load.damping.noalias() = TS * Cl * D;
+  const M6x12 CD = Cl.lazyProduct(D);
+  load.damping.noalias() = TS.lazyProduct(CD);
 }
 
 }  // namespace coral::connect

@@ -240,7 +240,8 @@ void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool
     B.block<3, 3>(3, 0) = -se;
     B.block<3, 3>(3, 3) = se;
     B.block<3, 3>(6, 6).setIdentity();
-    Mat9 K = B.transpose() * G * B;
+    const Mat9 GB = G.lazyProduct(B);
+    Mat9 K = B.transpose().lazyProduct(GB);
     const Mat3 sm = skew(MA) / (L * L);  // f₂ = (1/L²) M_A × (x₂ − x₁)
     K.block<3, 3>(0, 0) -= sm;
     K.block<3, 3>(0, 3) += sm;
@@ -257,9 +258,11 @@ void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool
     }
     azz_.block<3, 3>(u3, u3) += K.block<3, 3>(6, 6);
   }
+  // a few unknowns (3 per connector node): column-by-column solves and coefficient-wise products
+  // below, not Eigen's blocked matrix-matrix kernels, whose packing dominated at these sizes
   lu_.compute(azz_);
   dz_ = lu_.solve(rz_);
-  y_ = lu_.solve(azx_);
+  for (Idx c = 0; c < azx_.cols(); ++c) y_.col(c) = lu_.solve(azx_.col(c));
   if (!dz_.allFinite())
     throw NumericalError("line '" + model_.name + "': singular connector-node system at t = " + std::to_string(t) +
                          " s (a connector node without stiffness?)");
@@ -319,7 +322,7 @@ void ConnectorLineCoupling::trial(double t, std::span<const Vec3> x, bool static
   for (size_t p = 0; p < att_.size(); ++p)
     force_[p] = fx_.segment<3>(3 * static_cast<Idx>(p)) - corr_.segment<3>(3 * static_cast<Idx>(p));
   tangent_ = kxx_;
-  tangent_.noalias() -= kxz_ * y_;
+  tangent_.noalias() -= kxz_.lazyProduct(y_);
   for (size_t p = 0; p < att_.size(); ++p) xprev_[p] = x[p];
   have_lin_ = true;
 }
