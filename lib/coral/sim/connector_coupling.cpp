@@ -95,6 +95,7 @@ ConnectorLineCoupling::ConnectorLineCoupling(lines::LineModel model, Attachment 
   tangent_.setZero(P, P);
   rz_.setZero(U), dz_.setZero(U), fx_.setZero(P), tmp_.setZero(U), dx_.setZero(P), corr_.setZero(P);
   azz_.setZero(U, U), azx_.setZero(U, P), kxx_.setZero(P, P), kxz_.setZero(P, U), y_.setZero(U, P);
+  inv_.setZero(U, U), unit_.setIdentity(U, U);
 
   y_static_ = lines::solve_statics(model_, sopt_).y;
   line_ = std::make_unique<lines::LineDynamics>(model_, y_static_, dopt_, t0_);
@@ -165,9 +166,9 @@ void ConnectorLineCoupling::node_states(const Conn& c, std::span<const Vec3> x, 
   b.angular_velocity.setZero();
 }
 
-void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool statics) {
+void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool statics, bool solve_line) {
   lines::LineDynamics& l = statics ? static_line() : *line_;
-  for (size_t ip = 0; ip < ifc_.size(); ++ip) {
+  for (size_t ip = 0; solve_line && ip < ifc_.size(); ++ip) {
     const Interface& f = ifc_[ip];
     Vec3 target;
     if (f.role == Role::kBody)
@@ -183,9 +184,11 @@ void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool
     else
       l.set_node_target(static_cast<int>(ip) - 2, target);
   }
-  l.trial();
-  if (!l.has_tangent()) l.refresh_tangent();  // converged without a factorisation (first trial)
-  ++line_trials_;
+  if (solve_line) {
+    l.trial();
+    if (!l.has_tangent()) l.refresh_tangent();  // converged without a factorisation (first trial)
+    ++line_trials_;
+  }
   rz_.setZero(), fx_.setZero(), azz_.setZero(), azx_.setZero(), kxx_.setZero(), kxz_.setZero();
   // line: forces on the interface points and the condensed tangent
   for (size_t ip = 0; ip < ifc_.size(); ++ip) {
@@ -261,8 +264,9 @@ void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool
   // a few unknowns (3 per connector node): column-by-column solves and coefficient-wise products
   // below, not Eigen's blocked matrix-matrix kernels, whose packing dominated at these sizes
   lu_.compute(azz_);
-  dz_ = lu_.solve(rz_);
-  for (Idx c = 0; c < azx_.cols(); ++c) y_.col(c) = lu_.solve(azx_.col(c));
+  for (Idx c = 0; c < azz_.cols(); ++c) inv_.col(c) = lu_.solve(unit_.col(c));
+  dz_.noalias() = inv_ * rz_;
+  y_.noalias() = inv_.lazyProduct(azx_);
   if (!dz_.allFinite())
     throw NumericalError("line '" + model_.name + "': singular connector-node system at t = " + std::to_string(t) +
                          " s (a connector node without stiffness?)");
@@ -315,7 +319,7 @@ void ConnectorLineCoupling::trial(double t, std::span<const Vec3> x, bool static
     }
     if (switched) {
       ++regime_switches_;
-      evaluate_all(t, x, statics);  // the body Newton goes on with the new regime
+      evaluate_all(t, x, statics, false);  // the same line state (same targets), the new regime's connector loads
     }
   }
   corr_.noalias() = kxz_ * dz_;

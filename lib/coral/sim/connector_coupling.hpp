@@ -123,7 +123,9 @@ class ConnectorLineCoupling final : public PointCoupling {
   void setup_line(lines::LineDynamics& l) const;
   void state_fields(lines::StateArchive& ar);
   lines::LineDynamics& static_line();
-  void evaluate_all(double t, std::span<const Vec3> x, bool statics);
+  /// Line trial at the current targets (solve_line false: keep the line's last trial, e.g. after a
+  /// regime switch, which changes only the connector loads), connector loads, node elimination.
+  void evaluate_all(double t, std::span<const Vec3> x, bool statics, bool solve_line = true);
   void node_states(const Conn& c, std::span<const Vec3> x, bool statics, connect::NodeState& a,
                    connect::NodeState& b) const;
   Vec3 node_velocity(int u, bool statics) const;
@@ -150,7 +152,7 @@ class ConnectorLineCoupling final : public PointCoupling {
   MatX tangent_;
   // work space of the elimination (allocated once)
   VecX rz_, fx_, dz_, tmp_, dx_, corr_;
-  MatX azz_, azx_, kxx_, kxz_, y_;
+  MatX azz_, azx_, kxx_, kxz_, y_, inv_, unit_;  ///< inv_ = A_zz⁻¹ (a few unknowns), unit_ = I
   Eigen::PartialPivLU<MatX> lu_;
   bool have_lin_ = false;
   long line_trials_ = 0, regime_switches_ = 0, calls_ = 0;  ///< calls_: dynamic trial() calls
