@@ -261,8 +261,8 @@ void ConnectorLineCoupling::evaluate_all(double t, std::span<const Vec3> x, bool
     }
     azz_.block<3, 3>(u3, u3) += K.block<3, 3>(6, 6);
   }
-  // a few unknowns (3 per connector node): column-by-column solves and coefficient-wise products
-  // below, not Eigen's blocked matrix-matrix kernels, whose packing dominated at these sizes
+  // a few unknowns (3 per connector node): A_zz⁻¹ by column solves, then coefficient-based
+  // products, not Eigen's blocked matrix-matrix kernels, whose packing dominated at these sizes
   lu_.compute(azz_);
   for (Idx c = 0; c < azz_.cols(); ++c) inv_.col(c) = lu_.solve(unit_.col(c));
   dz_.noalias() = inv_ * rz_;

@@ -18,9 +18,9 @@
 /// i.e. Newton on the full coupled system. Predictor of a step (first trial): the nodes by quadratic
 /// extrapolation of their committed positions, z = 3 z_n − 3 z_{n−1} + z_{n−2} (their Newmark velocity
 /// and acceleration carry an undamped step-to-step oscillation on a stiff stopper). When the body Newton is nearly converged (|Δx| below
-/// 1e-6 m) the nodes are iterated to |A_zz⁻¹ r_z| < node_tolerance, the connectors' trial regimes
-/// are checked (stick ↔ slip: Connector::trial_regime) and, on a switch, the step is iterated
-/// further with the new regime (a re-solve of the step).
+/// 1e-6 m) the nodes are iterated to |A_zz⁻¹ r_z| < node_tolerance. From the second trial of a step on
+/// (|Δx| below 1 mm) the connectors' trial regimes are checked (stick ↔ slip: Connector::trial_regime)
+/// and, on a switch, the step is iterated further with the new regime (a re-solve of the step).
 ///
 /// Hull side of a connector: two body points, the connector point p and p + L·axis (L = 1 m), so
 /// that the tensioner / guide axis direction e = (x₂ − x₁)/L and its rotation with the hull enter
