@@ -110,7 +110,7 @@ std::string quote_arg(const std::string& a) {
 struct Plan {
   const Variant* v = nullptr;
   fs::path folder, exe;
-  std::string resolved, hash, error;
+  std::string resolved, hash, inputs_hash, error;  ///< hash: inputs + tool build; inputs_hash: inputs alone
   std::vector<std::string> argv;
 };
 
@@ -125,6 +125,7 @@ Plan make_plan(const Variant& v, const fs::path& dir, const fs::path& tool_dir) 
     p.error = std::string("case could not be resolved: ") + e.what();
   }
   p.hash = report::variant_hash(v, p.resolved, tool_stamp(p.exe));
+  p.inputs_hash = report::variant_hash(v, p.resolved, "");
   p.argv = {p.exe.string(), v.case_file.string()};
   for (const auto& o : v.overrides) p.argv.insert(p.argv.end(), {"--set", o});
   p.argv.insert(p.argv.end(), {"-o", (p.folder / "out").string()});
@@ -138,8 +139,10 @@ std::string command_of(const Plan& p) {
   return s;
 }
 
-/// The record of a variant as its folder shows it now.
-VariantRecord status_of(const Plan& p) {
+/// The record of a variant as its folder shows it now. accept_older_tool (--collect): a finished run
+/// whose inputs are unchanged but whose tool was rebuilt since counts as done, with a message saying
+/// so (a run would repeat it).
+VariantRecord status_of(const Plan& p, bool accept_older_tool = false) {
   VariantRecord r;
   r.variant = p.v;
   r.folder = p.folder;
@@ -156,10 +159,15 @@ VariantRecord status_of(const Plan& p) {
     r.exit_code = static_cast<int>(j.at("exit_code").number());
     if (j.contains("wall_s") && j.at("wall_s").is_number()) r.wall_s = j.at("wall_s").number();
     const std::string st = j.at("status").string();
-    if (r.hash != p.hash) {
+    const bool same_inputs = j.contains("inputs_hash") && j.at("inputs_hash").string() == p.inputs_hash;
+    const bool finished = st == "ok" && fs::exists(p.folder / "out" / "summary.json");
+    if (r.hash != p.hash && same_inputs && finished && accept_older_tool) {
+      r.status = VariantRecord::Status::kDone;
+      r.message = "produced by an earlier build of " + p.v->tool + " (rebuilt since; a run without --collect repeats it)";
+    } else if (r.hash != p.hash) {
       r.status = VariantRecord::Status::kChanged;
-      r.message = "inputs changed since the last run (" + st + ")";
-    } else if (st == "ok" && fs::exists(p.folder / "out" / "summary.json")) {
+      r.message = (same_inputs ? p.v->tool + " was rebuilt since the last run (" : "inputs changed since the last run (") + st + ")";
+    } else if (finished) {
       r.status = VariantRecord::Status::kDone;
     } else {
       r.status = VariantRecord::Status::kFailed;
@@ -188,6 +196,7 @@ void write_record(const Plan& p, const std::string& status, int exit_code, doubl
   j["tool"] = p.v->tool;
   j["status"] = status;
   j["hash"] = p.hash;
+  j["inputs_hash"] = p.inputs_hash;
   j["exit_code"] = exit_code;
   j["wall_s"] = wall;
   j["command"] = command_of(p);
@@ -330,7 +339,7 @@ int run_study(const CommonOptions& common, const StudyRunOptions& opt) {
     }
   }
   std::vector<VariantRecord> records;
-  for (const auto& p : plans) records.push_back(status_of(p));
+  for (const auto& p : plans) records.push_back(status_of(p, opt.collect));
   {
     std::ifstream in(common.case_file);
     std::ostringstream s;

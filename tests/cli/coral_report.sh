@@ -4,6 +4,8 @@
 #  - the bundle exists, report.html embeds every figure of summary.json, figures/ has PNG+SVG;
 #  - every number of every HTML table and tables/*.csv equals summary.json;
 #  - a second run re-runs nothing (study.log), a changed variant alone is re-run;
+#  - after a rebuild of the tool, --collect keeps the finished variants (flagged as made by an earlier
+#    build) and a run repeats them;
 #  - --list-variants / --variant K / --collect in another folder gives the same tables, and so does
 #    templates/slurm_study_array.sh run against a stand-in sbatch;
 #  - a variant whose tool does not exist fails, the report says which and exits 2;
@@ -56,6 +58,25 @@ check "changed study: exactly heavy re-run" grep -q "1 to run, 2 unchanged" "$tm
 check "changed study: heavy ran again" test "$(grep -c "variant heavy: running" "$tmp/a/study.log")" -eq 2
 sed -i 's/"46000 t"/"45000 t"/' "$tmp/study.yaml"
 "$tool" "$tmp/study.yaml" -o "$tmp/a" -j 2 > "$tmp/run4.log" 2>&1
+
+# --- 2b. a rebuilt tool: --collect keeps the finished variants (flagged), a run repeats them.
+# A private copy of coral-report and coral-rao, so that touching "the tool" affects nothing else.
+mkdir -p "$tmp/tools" && cp "$tool" "$bin/coral-rao" "$tmp/tools/"
+"$tmp/tools/coral-report" "$tmp/study.yaml" -o "$tmp/r" -j 2 --no-plots > "$tmp/rb1.log" 2>&1
+rc=$?
+check "private tools: first run exit code $rc (log: $(tail -2 "$tmp/rb1.log"))" grep -q "3/3 variants done" "$tmp/r/study.log"
+sleep 1 && touch "$tmp/tools/coral-rao"   # a rebuild: new time stamp
+"$tmp/tools/coral-report" "$tmp/study.yaml" -o "$tmp/r" --collect --no-plots > "$tmp/rb2.log" 2>&1
+rc=$?
+check "collect after a rebuild: exit code $rc (expected 0; log: $(tail -2 "$tmp/rb2.log"))" test $rc -eq 0
+check "collect after a rebuild: report with 3/3 done" test "$(grep -c "3/3 variants done" "$tmp/r/study.log")" -eq 2
+check "collect after a rebuild: the report says the variants came from an earlier build" \
+  grep -q "produced by an earlier build of coral-rao" "$tmp/r/report.html"
+check "list after a rebuild: the variants show as changed" \
+  test "$("$tmp/tools/coral-report" "$tmp/study.yaml" -o "$tmp/r" --list-variants | grep -c changed)" -eq 3
+"$tmp/tools/coral-report" "$tmp/study.yaml" -o "$tmp/r" -j 2 --no-plots > "$tmp/rb3.log" 2>&1
+check "run after a rebuild: all three repeated" grep -q "3 to run, 0 unchanged" "$tmp/r/study.log"
+check "run after a rebuild: no earlier-build note left" bash -c "! grep -q 'earlier build' '$tmp/r/report.html'"
 
 # --- 3. cluster path: list, one variant per task, collect
 "$tool" "$tmp/study.yaml" -o "$tmp/b" --list-variants > "$tmp/list.txt" 2>&1
