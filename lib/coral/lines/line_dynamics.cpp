@@ -242,23 +242,28 @@ void LineDynamics::factor_and_condense() {
 
 void LineDynamics::condense() const {
   // X(:, c) = −J_ff⁻¹ J_f,d(c);  S(c', c) = J_d(c'),d(c) + Σ_f J_d(c'),f X(f, c).
+  // Columns [c0, c1): those of the driven ends that may move (an anchored end's are left zero; end
+  // A's columns come first in dof_).
+  const int c0 = anchored_[0] && driven_[0] ? 3 : 0;
+  const int c1 = anchored_[1] && driven_[1] ? ndof_ - 3 : ndof_;
   for (int c = 0; c < ndof_; ++c) {
     X_.col(c).setZero();
+    if (c < c0 || c >= c1) continue;
     const int d = dof_[c];
     for (int k = 0; k < 2 * kBand + 1; ++k) {
       const int i = d + k - kBand;
       if (i >= 0 && i < n_ && !fixed_[static_cast<size_t>(i)]) X_(i, c) = jcol_[c][k];
     }
   }
-  if (ndof_ > 0) {  // all columns in one sweep of the factors (same bits as one solve per column)
-    F_.solve_many(X_.data(), ndof_, static_cast<size_t>(X_.rows()));
-    count_.solves += ndof_;
-    X_.leftCols(ndof_) = -X_.leftCols(ndof_);
+  if (c1 > c0) {  // all columns in one sweep of the factors (same bits as one solve per column)
+    F_.solve_many(X_.col(c0).data(), c1 - c0, static_cast<size_t>(X_.rows()));
+    count_.solves += c1 - c0;
+    X_.middleCols(c0, c1 - c0) = -X_.middleCols(c0, c1 - c0);
   }
   S_.setZero();
-  for (int r = 0; r < ndof_; ++r) {
+  for (int r = c0; r < c1; ++r) {
     const int dr = dof_[r];
-    for (int c = 0; c < ndof_; ++c) {
+    for (int c = c0; c < c1; ++c) {
       double s = 0.0;
       for (int k = 0; k < 2 * kBand + 1; ++k) {
         const int j = dr + k - kBand;

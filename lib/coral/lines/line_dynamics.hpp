@@ -126,6 +126,11 @@ class LineDynamics {
   void set_end_target(End end, const Vec3& position, const Vec3& velocity, const Vec3& acceleration);
   /// Target position only: velocity and acceleration follow from the Newmark relations.
   void set_end_target(End end, const Vec3& position);
+  /// Declares a driven end that never moves (an anchor or wellhead on the ground): its columns are
+  /// left out of the condensation (one band solve of 3 columns less per condensation), so its rows
+  /// and columns of end_stiffness / interface_stiffness are zero. Its targets must stay at its start
+  /// position. Ends after release_end / start_slider are not driven any more and not affected.
+  void set_end_anchored(End end) { anchored_[static_cast<int>(end)] = true; }
   /// Solves t_n → t_n + dt for the current targets (warm start from the previous trial of this step).
   /// Throws NumericalError naming the line and time when Newton does not converge.
   void trial();
@@ -258,6 +263,7 @@ class LineDynamics {
   int factor_age_ = 0;           ///< steps since the factorisation
   // Driven ends.
   bool driven_[2] = {false, false};
+  bool anchored_[2] = {false, false};           ///< set_end_anchored (counts only while driven)
   int node_index_[2] = {0, 0};   ///< r_index of the end node
   Vec3 target_x_[2], target_v_[2], target_a_[2], last_x_[2];
   bool target_kin_[2] = {false, false};

@@ -113,6 +113,8 @@ ConnectorLineCoupling::ConnectorLineCoupling(lines::LineModel model, Attachment 
 
 void ConnectorLineCoupling::setup_line(lines::LineDynamics& l) const {
   for (const Interface& f : std::span(ifc_).subspan(2)) l.add_attachment_node(nodes_[static_cast<size_t>(f.index)].line_node);
+  for (int e = 0; e < 2; ++e)  // ground ends keep their position: out of the condensation
+    if (ifc_[static_cast<size_t>(e)].role == Role::kGround) l.set_end_anchored(e == 0 ? End::kA : End::kB);
 }
 
 lines::LineDynamics& ConnectorLineCoupling::static_line() {

@@ -49,7 +49,16 @@ LineCoupling::LineCoupling(lines::LineModel model, Attachment end_a, Attachment 
     y_static_ = lines::solve_statics(model_, sopt_).y;
   }
   line_ = std::make_unique<lines::LineDynamics>(model_, y_static_, dopt_, t0_);
+  anchor_ground_ends();
   refresh_committed_forces();
+}
+
+void LineCoupling::anchor_ground_ends() {
+  using End = lines::LineDynamics::End;
+  for (int e = 0; e < 2; ++e) {
+    const End end = e == 0 ? End::kA : End::kB;
+    if (att_[e].body < 0 && line_->driven(end)) line_->set_end_anchored(end);  // never retargeted here
+  }
 }
 
 void LineCoupling::set_wave_field(std::shared_ptr<const lines::WaveField> waves) {
@@ -92,6 +101,7 @@ void LineCoupling::commit(bool statics) {
   if (statics) {
     if (y_trial_static_.size() == y_static_.size()) y_static_ = y_trial_static_;
     line_ = std::make_unique<lines::LineDynamics>(model_, y_static_, dopt_, t0_);
+    anchor_ground_ends();
     if (waves_) line_->set_wave_field(waves_.get());
     refresh_committed_forces();
     return;

@@ -75,6 +75,8 @@ class LineCoupling final : public PointCoupling {
 
  private:
   void refresh_committed_forces();
+  /// Ends fixed in the ground are never moved: LineDynamics leaves them out of its condensation.
+  void anchor_ground_ends();
 
   lines::LineModel model_;
   Attachment att_[2];
