@@ -60,11 +60,14 @@ void plot_group(io::OutputSet& out, const SimRecord& rec, const std::string& tit
   report::write_panel(p, out.reserve(stem + ".png"), out.reserve(stem + ".svg"));
 }
 
-/// Per coupled element with a solver of its own: the work of its dynamic trials (sim::SolverWork).
-io::Json solver_work_json(const sim::Simulator& s) {
+/// Per coupled element with a solver of its own: the work of its dynamic trials (sim::SolverWork);
+/// trials and restarts summed into `total`.
+io::Json solver_work_json(const sim::Simulator& s, sim::SolverWork& total) {
   io::Json a = io::Json::array();
   for (size_t i = 0; i < s.coupling_count(); ++i) {
     const sim::SolverWork w = s.coupling(i).solver_work();
+    total.trials += w.trials;
+    total.restarts += w.restarts;
     if (w.calls == 0 && w.trials == 0) continue;
     io::Json o = io::Json::object();
     o["name"] = s.coupling(i).name();
@@ -109,11 +112,7 @@ void write_sim_report(io::OutputSet& out, const io::Case& c, const SimModel& mod
   run["stepping_wall_time_s"] = info.run_wall_time;
   run["real_time_factor"] = info.run_wall_time > 0 ? info.simulated / info.run_wall_time : 0.0;
   sim::SolverWork total;
-  for (size_t i = 0; i < s.coupling_count(); ++i) {
-    const sim::SolverWork w = s.coupling(i).solver_work();
-    total.trials += w.trials;
-    total.restarts += w.restarts;
-  }
+  const io::Json line_solver = solver_work_json(s, total);
   run["line_trials"] = static_cast<double>(total.trials);
   run["line_restarts"] = static_cast<double>(total.restarts);
   j["run"] = run;
@@ -132,7 +131,7 @@ void write_sim_report(io::OutputSet& out, const io::Case& c, const SimModel& mod
   io::Json lines = io::Json::array();
   for (size_t i = 0; i < s.coupling_count(); ++i) lines.push_back(io::Json(s.coupling(i).name()));
   j["lines"] = lines;
-  j["line_solver"] = solver_work_json(s);
+  j["line_solver"] = line_solver;
   io::Json ch = io::Json::array();
   for (const post::ChannelStatistics& r : stats) {
     io::Json o = io::Json::object();

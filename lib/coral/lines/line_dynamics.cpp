@@ -155,19 +155,7 @@ void LineDynamics::predict(bool kinematic) {
     else
       y_[i] = predicted(i, kinematic);
   }
-  if (opt_.end_predictor && factored_ && ndof_ > 0) {
-    if (!condensed_) condense();
-    // Driven ends: their prediction vs the target; the free unknowns follow linearly.
-    for (int c = 0; c < ndof_; ++c) {
-      const int d = dof_[c];
-      const int e = d >= node_index_[1] && driven_[1] ? 1 : 0;
-      const double delta = target_x_[e][d - node_index_[e]] - predicted(d, kinematic);
-      y_ += X_.col(c) * delta;
-    }
-  }
-  for (int e = 0; e < 2; ++e)
-    if (driven_[e]) y_.segment<3>(node_index_[e]) = target_x_[e];
-  if (attach_) attach_predict(kinematic);
+  apply_targets(true, kinematic);
 }
 
 void LineDynamics::update_kinematics() {
@@ -303,19 +291,7 @@ void LineDynamics::trial() {
     update_waves();
     fresh_ = false;
   } else {
-    // A new target within the same step: move the free unknowns by the linear response.
-    if (opt_.end_predictor && factored_ && ndof_ > 0) {
-      if (!condensed_) condense();
-      for (int c = 0; c < ndof_; ++c) {
-        const int d = dof_[c];
-        const int e = d >= node_index_[1] && driven_[1] ? 1 : 0;
-        const double delta = target_x_[e][d - node_index_[e]] - y_[d];
-        if (delta != 0.0) y_ += X_.col(c) * delta;
-      }
-    }
-    for (int e = 0; e < 2; ++e)
-      if (driven_[e]) y_.segment<3>(node_index_[e]) = target_x_[e];
-    if (attach_) attach_retarget();
+    apply_targets(false, false);  // a new target within the same step: from the current iterate
   }
   last_iterations_ = 0;
   double nrm = 0.0;

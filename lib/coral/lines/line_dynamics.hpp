@@ -278,8 +278,12 @@ class LineDynamics {
   mutable bool condensed_ = false;              ///< X_, S_ belong to the current factorisation
   mutable VecX work_;
   Vec3 react_[2], react_n_[2];                  ///< trial / committed end reactions (R rows) [N]
-  void attach_predict(bool kinematic);  ///< attachment nodes: predictor and targets (line_dynamics_attach.cpp)
-  void attach_retarget();
+  /// Puts the driven ends and the attachment nodes on their targets; with a factorised tangent
+  /// (options.end_predictor) the free unknowns follow linearly, X (target − reference), the reference
+  /// being the predicted value (from_prediction: first iterate of a step) or the current iterate (a
+  /// new target within the step). Ends first, then the attachment nodes from the moved iterate
+  /// (line_dynamics_attach.cpp, where the attachment data are defined).
+  void apply_targets(bool from_prediction, bool kinematic);
   void attach_react();
   void attach_capture();
   void attach_condense() const;

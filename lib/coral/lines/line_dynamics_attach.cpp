@@ -72,27 +72,26 @@ void LineDynamics::set_node_target(int k, const Vec3& position) { attach_->targe
 
 Vec3 LineDynamics::trial_node_force(int k) const { return -attach_->react[static_cast<size_t>(k)]; }
 
-void LineDynamics::attach_predict(bool kinematic) {
+void LineDynamics::apply_targets(bool from_prediction, bool kinematic) {
+  auto reference = [&](int d) { return from_prediction ? predicted(d, kinematic) : y_[d]; };
+  const bool linear = opt_.end_predictor && factored_;
+  if (linear && (ndof_ > 0 || attach_) && !condensed_) condense();
+  if (linear)  // driven ends: the free unknowns follow their move linearly
+    for (int c = 0; c < ndof_; ++c) {
+      const int d = dof_[c];
+      const int e = d >= node_index_[1] && driven_[1] ? 1 : 0;
+      const double delta = target_x_[e][d - node_index_[e]] - reference(d);
+      if (delta != 0.0) y_ += X_.col(c) * delta;
+    }
+  for (int e = 0; e < 2; ++e)
+    if (driven_[e]) y_.segment<3>(node_index_[e]) = target_x_[e];
+  if (!attach_) return;
   AttachData& a = *attach_;
-  if (opt_.end_predictor && factored_) {
-    if (!condensed_) condense();
+  if (linear)  // attachment nodes likewise, from the iterate after the ends' move
     for (size_t c = 0; c < a.dof.size(); ++c) {
-      const double delta = a.target[c / 3][static_cast<int>(c % 3)] - predicted(a.dof[c], kinematic);
+      const double delta = a.target[c / 3][static_cast<int>(c % 3)] - reference(a.dof[c]);
       if (delta != 0.0) y_ += a.X.col(static_cast<Eigen::Index>(c)) * delta;
     }
-  }
-  for (size_t k = 0; k < a.node.size(); ++k) y_.segment<3>(LineModel::r_index(a.node[k])) = a.target[k];
-}
-
-void LineDynamics::attach_retarget() {
-  AttachData& a = *attach_;
-  if (opt_.end_predictor && factored_) {
-    if (!condensed_) condense();
-    for (size_t c = 0; c < a.dof.size(); ++c) {
-      const double delta = a.target[c / 3][static_cast<int>(c % 3)] - y_[a.dof[c]];
-      if (delta != 0.0) y_ += a.X.col(static_cast<Eigen::Index>(c)) * delta;
-    }
-  }
   for (size_t k = 0; k < a.node.size(); ++k) y_.segment<3>(LineModel::r_index(a.node[k])) = a.target[k];
 }
 
